@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.25)
+project(fiberdem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FIBERDEM_WERROR "Treat compiler warnings as errors" OFF)
+option(FIBERDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIBERDEM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FIBERDEM_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(FIBERDEM_NATIVE "Optimise for the build machine (-march=native)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+
+# Common flags for every fiberdem target.
+add_library(fiberdem_options INTERFACE)
+target_compile_options(fiberdem_options INTERFACE -Wall -Wextra -Wpedantic)
+if(FIBERDEM_WERROR)
+  target_compile_options(fiberdem_options INTERFACE -Werror)
+endif()
+if(FIBERDEM_SANITIZE)
+  target_compile_options(fiberdem_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(fiberdem_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(FIBERDEM_NATIVE)
+  target_compile_options(fiberdem_options INTERFACE -march=native)
+endif()
+target_include_directories(fiberdem_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fiberdem_options INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# Version and git hash, refreshed at every build (not only at configure time).
+add_custom_target(fiberdem_version_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/fiberdem_version.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/fiberdem_version.h)
+
+# One static library per layer; dependencies point down (see docs/architecture.md).
+function(fiberdem_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
+  if(srcs)
+    add_library(fiberdem_${name} STATIC ${srcs})
+    target_link_libraries(fiberdem_${name} PUBLIC fiberdem_options ${L_DEPS})
+  else()
+    add_library(fiberdem_${name} INTERFACE)
+    target_link_libraries(fiberdem_${name} INTERFACE fiberdem_options ${L_DEPS})
+  endif()
+endfunction()
+
+fiberdem_layer(core)
+fiberdem_layer(contact DEPS fiberdem_core)
+fiberdem_layer(fiber DEPS fiberdem_core)
+fiberdem_layer(boundary DEPS fiberdem_core fiberdem_contact)
+# HDF5 (C and C++ API) as one interface target.
+add_library(fiberdem_hdf5 INTERFACE)
+target_include_directories(fiberdem_hdf5 INTERFACE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(fiberdem_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+target_link_libraries(fiberdem_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
+# Version and git hash header, as an interface target the drivers depend on.
+add_library(fiberdem_version INTERFACE)
+target_include_directories(fiberdem_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(fiberdem_version fiberdem_version_header)
+
+fiberdem_layer(io DEPS fiberdem_core fiberdem_fiber fiberdem_contact fiberdem_boundary
+               yaml-cpp fiberdem_hdf5 spdlog::spdlog fmt::fmt)
+fiberdem_layer(drivers DEPS fiberdem_io fiberdem_fiber fiberdem_contact fiberdem_boundary fiberdem_core
+               fiberdem_version)
+if(TARGET fiberdem_drivers)
+  add_dependencies(fiberdem_drivers fiberdem_version_header)
+endif()
+
+add_executable(fiberdem drivers/main.cpp)
+target_link_libraries(fiberdem PRIVATE fiberdem_drivers CLI11::CLI11)
+set_target_properties(fiberdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(FIBERDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FIBERDEM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
+
+install(TARGETS fiberdem RUNTIME DESTINATION bin)
+install(DIRECTORY tools/ DESTINATION share/fiberdem/tools USE_SOURCE_PERMISSIONS)
+install(DIRECTORY configs/ DESTINATION share/fiberdem/configs)

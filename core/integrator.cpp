@@ -1,0 +1,76 @@
+#include "core/integrator.h"
+
+namespace fiberdem {
+
+namespace {
+
+// w = I_lab^-1 L for an axisymmetric body: L/I_t + (1/I_a - 1/I_t)(a.L) a.
+inline Vec3 angular_velocity_from_momentum(const Vec3& a, const Vec3& l, double ia, double it) {
+  return l / it + (1.0 / ia - 1.0 / it) * a.dot(l) * a;
+}
+
+inline Vec3 momentum_from_angular_velocity(const Vec3& a, const Vec3& w, double ia, double it) {
+  return it * w + (ia - it) * a.dot(w) * a;
+}
+
+}  // namespace
+
+void kick(ElementStore& s, double h) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (s.fixed[i]) continue;
+    s.velocity[i] += (h / s.mass[i]) * s.force[i];
+    const Vec3 a = body_axis(s.orientation[i]);
+    const double ia = s.inertia_axial[i], it = s.inertia_transverse[i];
+    const Vec3 l = momentum_from_angular_velocity(a, s.angular_velocity[i], ia, it) + h * s.torque[i];
+    s.angular_velocity[i] = angular_velocity_from_momentum(a, l, ia, it);
+  }
+}
+
+void drift(ElementStore& s, double dt) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (s.fixed[i]) continue;
+    s.position[i] += dt * s.velocity[i];
+    const Vec3& w = s.angular_velocity[i];
+    if (w.squaredNorm() == 0.0) continue;
+    const Quat& q = s.orientation[i];
+    const Vec3 a = body_axis(q);
+    const double ia = s.inertia_axial[i], it = s.inertia_transverse[i];
+    const Vec3 l = momentum_from_angular_velocity(a, w, ia, it);
+    // Spin about the body axis, then rigid precession of the whole body about L.
+    const Quat spin = quat_from_rotation_vector(((1.0 / ia - 1.0 / it) * a.dot(l) * dt) * a);
+    const Quat precession = quat_from_rotation_vector((dt / it) * l);
+    const Quat q_new = (precession * spin * q).normalized();
+    s.orientation[i] = q_new;
+    // L is constant during the free flow; express w in the new orientation.
+    s.angular_velocity[i] = angular_velocity_from_momentum(body_axis(q_new), l, ia, it);
+  }
+}
+
+void add_body_forces(ElementStore& s, const Vec3& gravity, double gamma) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    Vec3 f = s.external_force[i] + s.mass[i] * gravity;
+    Vec3 t = s.external_torque[i];
+    if (gamma != 0.0) {
+      f -= gamma * s.mass[i] * s.velocity[i];
+      t -= gamma * spin_momentum(s, i);
+    }
+    s.force[i] += f;
+    s.torque[i] += t;
+  }
+}
+
+void hold_fixed(ElementStore& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.fixed[i]) continue;
+    s.velocity[i].setZero();
+    s.angular_velocity[i].setZero();
+  }
+}
+
+}  // namespace fiberdem

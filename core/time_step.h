@@ -1,0 +1,34 @@
+// The default time step, physics.md section 4:
+//   dt = safety * min(bond limit, Rayleigh time, Hertz contact duration at the impact speed)
+// Each layer computes its own limits (fiber/ the bonds, contact/ the contacts); this
+// file holds the closed forms and picks the smallest, remembering which one set it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fiberdem {
+
+struct TimeStepLimit {
+  std::string name;  ///< e.g. "bond stretch", "Rayleigh", "Hertz contact duration"
+  double seconds;
+};
+
+struct TimeStepChoice {
+  double time_step;                   ///< s, safety * the smallest limit (or the user's value)
+  std::string set_by;                 ///< name of the limit that set it, or "user"
+  double stability_limit;             ///< s, the smallest limit (no safety factor)
+  std::vector<TimeStepLimit> limits;  ///< every limit considered
+};
+
+/// Rayleigh-wave time pi r sqrt(rho/G) / (0.1631 nu + 0.8766), s.
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson_ratio);
+
+/// Duration of a Hertzian impact at speed v: 2.868 (m_eff^2 / (R_eff E_eff^2 v))^(1/5), s.
+double hertz_contact_duration(double effective_mass, double effective_radius,
+                              double effective_modulus, double speed);
+
+/// Picks safety * min(limits); limits with non-positive or non-finite values are ignored.
+TimeStepChoice choose_time_step(std::vector<TimeStepLimit> limits, double safety);
+
+}  // namespace fiberdem

@@ -1,0 +1,37 @@
+// Per-bond constants and per-step results. Bond b joins elements b and b+1 of one fiber,
+// so bonds are indexed by their lower element: entries of the last element of each fiber
+// are unused (active = 0). This keeps fibers free of a bond list and lets a reordering of
+// whole fibers permute bonds with the same permutation as elements.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/element_store.h"
+#include "fiber/bond_law.h"
+
+namespace fiberdem {
+
+struct BondStore {
+  std::vector<std::uint8_t> active;    ///< 1 where element b bonds to b+1
+  std::vector<BondParams> params;      ///< constants of bond b
+  std::vector<Quat> rest_rotation;     ///< q0 = q_b^-1 q_{b+1} in the rest state
+  // Results of the last bond pass, per bond.
+  std::vector<Vec3> force_on_lower;    ///< N; the upper element receives the negative
+  std::vector<Vec3> torque_on_lower;   ///< N m
+  std::vector<Vec3> torque_on_upper;   ///< N m
+  std::vector<double> axial_force;     ///< f_b, N, positive in tension
+  std::vector<double> energy;          ///< J
+
+  std::size_t size() const { return active.size(); }
+  std::size_t bond_count() const;
+};
+
+/// Bonds of every fiber of the store, with the rest state taken from the current one:
+/// rest_straight[f] = 1 makes fiber f stress-free when straight (q0 = identity,
+/// l_b = h_i + h_j), 0 makes its present shape stress-free (q0 = q_i^-1 q_j,
+/// l_b = |x_j - x_i|). An empty rest_straight means straight for every fiber.
+BondStore make_bonds(const ElementStore& store, const BondMaterial& material,
+                     const std::vector<std::uint8_t>& rest_straight = {});
+
+}  // namespace fiberdem

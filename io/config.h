@@ -1,0 +1,122 @@
+// Plain typed configuration structs, filled by io/config_parser from the YAML files of
+// the interface contract (shared design: interface.md). Kernels never see YAML; the
+// drivers turn these structs into law parameters. Every quantity is SI.
+// Defaults here are the documented defaults (docs/user-guide.md lists them all).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace fiberdem {
+
+struct MaterialConfig {
+  double density = 1261.0;         ///< kg/m^3 (the paper's silicone rubber cords)
+  double youngs_modulus = 6.35e6;  ///< Pa, elements and bonds
+  double poisson_ratio = 0.45;     ///< -, in (-1, 0.5)
+  double restitution = 0.5;        ///< normal coefficient of restitution, (0, 1]
+  double bond_damping = 0.1;       ///< damping ratio of the bond springs, [0, 1]
+};
+
+struct ContactConfig {
+  double friction = 0.5;       ///< fiber-fiber Coulomb coefficient, >= 0
+  double wall_friction = 0.0;  ///< fiber-wall Coulomb coefficient, >= 0
+};
+
+struct FibersConfig {  ///< a generated packing (triaxial)
+  double diameter = 0.0;                ///< m, required
+  double aspect_ratio = 0.0;            ///< tip-to-tip length / diameter, >= 1, required
+  int elements_per_fiber = 0;           ///< 0 = auto
+  std::optional<int> count;             ///< exactly one of count and total_mass
+  std::optional<double> total_mass;     ///< kg
+};
+
+struct TriaxialConfig {
+  double confining_pressure = 0.0;        ///< Pa, required, > 0
+  double initial_solid_fraction = 0.05;   ///< (0, 0.74)
+  double compression_strain_rate = 0.5;   ///< 1/s, > 0
+  double final_strain = 0.3;              ///< (0, 1)
+};
+
+struct NumericsConfig {
+  std::optional<double> time_step;   ///< s; empty = auto
+  double time_step_safety = 0.2;     ///< (0, 1]
+  bool force_time_step = false;      ///< accept a time step above the stability limit
+  std::optional<double> impact_speed;///< m/s for the contact-duration limit; empty = auto
+};
+
+struct OutputConfig {
+  std::string directory = "results";
+  double sample_strain = 0.002;              ///< triaxial time-series interval (strain)
+  double snapshot_strain = 0.05;             ///< 0 = no snapshots
+  std::vector<double> bond_force_strains{};  ///< strains at which bond forces are stored
+  std::optional<double> sample_time;         ///< scene time-series interval, s
+};
+
+struct SceneLoad {
+  int element = 0;
+  Vec3 value = Vec3::Zero();  ///< N (force) or N m (torque)
+};
+
+struct SceneFiber {
+  // Either a straight tip-to-tip segment (start/end/elements) or a polyline of cap centres.
+  std::optional<Vec3> start, end;
+  int elements = 0;                     ///< 0 = auto from the aspect ratio
+  std::vector<Vec3> nodes;              ///< N+1 cap centres, when given
+  bool rest_straight = true;            ///< rest: straight | as_given
+  double diameter = 0.0;                ///< m
+  Vec3 velocity = Vec3::Zero();         ///< initial, all elements
+  Vec3 angular_velocity = Vec3::Zero(); ///< initial, all elements (rigid spin about each centre)
+  std::vector<int> fixed;               ///< element indices held in place and orientation
+  std::vector<SceneLoad> forces;
+  std::vector<SceneLoad> torques;
+};
+
+struct SceneWall {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();  ///< unit, points into the domain
+  Vec3 velocity = Vec3::Zero();
+};
+
+struct SceneConfig {
+  std::vector<SceneFiber> fibers;
+  std::vector<SceneWall> walls;
+};
+
+enum class ExperimentKind { triaxial, scene };
+
+struct ExperimentConfig {
+  std::string name;            ///< result file stem; default: the config file's stem
+  ExperimentKind experiment = ExperimentKind::scene;
+  std::uint64_t seed = 1;
+  int threads = 0;             ///< 0 = all cores
+  MaterialConfig material;
+  ContactConfig contact;
+  FibersConfig fibers;         ///< triaxial only
+  TriaxialConfig triaxial;     ///< triaxial only
+  NumericsConfig numerics;
+  OutputConfig output;
+  // scene only
+  double duration = 0.0;       ///< s, required for a scene, > 0
+  Vec3 gravity = Vec3::Zero(); ///< m/s^2
+  double global_damping = 0.0; ///< 1/s, >= 0
+  SceneConfig scene;
+
+  std::string source_file;     ///< path the config was read from ("" for a string)
+  std::string yaml;            ///< the full YAML that ran, after --set overrides
+};
+
+struct SweepConfig {
+  std::string source_file;
+  std::string base;            ///< path of the base experiment, resolved against the sweep file
+  std::string name;
+  int replicas = 1;
+  /// Varied dotted keys and their values, each value as YAML text (applied like --set).
+  std::vector<std::pair<std::string, std::vector<std::string>>> vary;
+};
+
+}  // namespace fiberdem
