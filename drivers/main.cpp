@@ -1,2 +1,130 @@
+// The fiberdem command line (shared design: interface.md, "Command line").
+// Exit status: 0 success, 2 bad input (the message names file, key, value and rule),
+// 1 a run that failed after it started (its partial result file stays readable).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
-int main() { std::puts("fiberdem"); return 0; }
+#include <iostream>
+
+#include "drivers/analyze_command.h"
+#include "drivers/check_experiment.h"
+#include "drivers/run_error.h"
+#include "drivers/scene_experiment.h"
+#include "drivers/sweep_command.h"
+#include "fiberdem_version.h"
+#include "io/config_error.h"
+#include "io/config_parser.h"
+#include "io/h5_file.h"
+
+using namespace fiberdem;
+
+namespace {
+
+constexpr int kExitRunFailed = 1;
+constexpr int kExitBadInput = 2;
+
+int run_command(const std::string& config_path, const std::vector<std::string>& overrides,
+                bool force, const RunOptions& options) {
+  std::vector<std::string> all = overrides;
+  if (force) all.push_back("numerics.force_time_step=true");
+  const ExperimentConfig config = load_experiment(config_path, all);
+  if (config.experiment != ExperimentKind::scene)
+    throw ConfigError(config_path, "experiment", "triaxial",
+                      "the triaxial experiment is not available in this version of fiberdem "
+                      "(scene experiments are)");
+  const RunSummary s = run_scene_experiment(config, options);
+  std::printf("%s\n", s.result_path.c_str());
+  return 0;
+}
+
+int check_command(const std::string& config_path, const std::vector<std::string>& overrides,
+                  bool force) {
+  std::vector<std::string> all = overrides;
+  if (force) all.push_back("numerics.force_time_step=true");
+  if (is_sweep_file(config_path)) {
+    const SweepConfig sweep = load_sweep(config_path);
+    std::fputs(format_sweep_plan(sweep).c_str(), stdout);
+    return 0;
+  }
+  const ExperimentConfig config = load_experiment(config_path, all);
+  std::fputs(format_check_report(config, check_experiment(config)).c_str(), stdout);
+  std::printf("%s: OK\n", config_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+  CLI::App app{"fiberdem: DEM of flexible fiber packings (sphero-cylinder chains with elastic bonds)"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "Print the version and git hash");
+
+  std::string config_path, out_dir, sweep_path, analyze_path, csv_path, shard;
+  std::vector<std::string> overrides;
+  int threads = 0, jobs = 0;
+  bool force = false, quiet = false, resume = false;
+
+  CLI::App* run = app.add_subcommand("run", "Run an experiment file");
+  run->add_option("config", config_path, "Experiment YAML file")->required();
+  run->add_option("--out", out_dir, "Output folder (default: output.directory of the file)");
+  run->add_option("--threads", threads, "OpenMP threads (default: the file's `threads`, 0 = all)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--set", overrides, "Override one key: --set fibers.aspect_ratio=13")
+      ->type_name("KEY=VALUE");
+  run->add_flag("--force", force, "Accept a time step above the stability limit");
+  run->add_flag("--quiet", quiet, "No progress line");
+
+  CLI::App* sweep = app.add_subcommand("sweep", "Run every case of a sweep file");
+  sweep->add_option("sweep", sweep_path, "Sweep YAML file")->required();
+  sweep->add_option("--out", out_dir, "Output folder (default: <output.directory>/<sweep name>)");
+  sweep->add_option("--jobs", jobs, "Cases run at once (default: 1)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--shard", shard, "Run only shard I of N (I in 1..N), e.g. --shard 2/8")
+      ->type_name("I/N");
+  sweep->add_flag("--resume", resume, "Skip cases whose result file is complete");
+  sweep->add_flag("--quiet", quiet, "No progress line");
+
+  CLI::App* analyze = app.add_subcommand("analyze", "Analyse a result file or a folder of them");
+  analyze->add_option("result", analyze_path, "RESULT.h5 or a folder")->required();
+  analyze->add_option("--csv", csv_path, "Also write the table to this CSV file");
+
+  CLI::App* check = app.add_subcommand("check", "Validate a file and print derived quantities");
+  check->add_option("config", config_path, "Experiment or sweep YAML file")->required();
+  check->add_option("--set", overrides, "Override one key")->type_name("KEY=VALUE");
+  check->add_flag("--force", force, "Accept a time step above the stability limit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  if (show_version) {
+    std::printf("fiberdem %s (git %s)\n", FIBERDEM_VERSION, FIBERDEM_GIT_HASH);
+    return 0;
+  }
+  try {
+    if (*run) return run_command(config_path, overrides, force, {out_dir, threads, quiet});
+    if (*check) return check_command(config_path, overrides, force);
+    if (*sweep) return sweep_command({sweep_path, out_dir, jobs, shard, resume, quiet, argv[0]});
+    if (*analyze) return analyze_command(analyze_path, csv_path);
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "fiberdem: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "fiberdem: run failed: %s\n", e.what());
+    return kExitRunFailed;
+  } catch (const h5::H5Error& e) {
+    std::fprintf(stderr, "fiberdem: HDF5 error: %s\n", e.what());
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fiberdem: error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+}

@@ -70,7 +70,7 @@ struct SceneFiber {
   bool rest_straight = true;            ///< rest: straight | as_given
   double diameter = 0.0;                ///< m
   Vec3 velocity = Vec3::Zero();         ///< initial, all elements
-  Vec3 angular_velocity = Vec3::Zero(); ///< initial, all elements (rigid spin about each centre)
+  Vec3 angular_velocity = Vec3::Zero(); ///< initial rigid rotation of the whole fiber about its centre of mass
   std::vector<int> fixed;               ///< element indices held in place and orientation
   std::vector<SceneLoad> forces;
   std::vector<SceneLoad> torques;

@@ -1,0 +1,24 @@
+// Options of one `fiberdem run` that are not part of the experiment file.
+#pragma once
+
+#include <string>
+
+namespace fiberdem {
+
+struct RunOptions {
+  std::string output_directory;  ///< "" = output.directory of the config
+  int threads = 0;               ///< 0 = the config's `threads` (0 there = all cores)
+  bool quiet = false;            ///< no progress line
+};
+
+struct RunSummary {
+  std::string result_path;
+  std::uint64_t steps = 0;
+  double wall_seconds = 0.0;
+  int threads = 1;
+};
+
+/// Thread count to use: the option, else the config's, else every core.
+int resolve_threads(int option_threads, int config_threads);
+
+}  // namespace fiberdem

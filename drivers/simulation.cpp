@@ -1,0 +1,157 @@
+#include "drivers/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/integrator.h"
+#include "fiber/bond_pass.h"
+#include "fiber/fiber_builder.h"
+#include "io/config_error.h"
+
+namespace fiberdem {
+
+namespace {
+
+// Places the fibers of a scene into the store and returns the rest flag of each fiber.
+std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementStore& s) {
+  std::vector<std::uint8_t> rest_straight;
+  for (std::size_t k = 0; k < c.scene.fibers.size(); ++k) {
+    const SceneFiber& sf = c.scene.fibers[k];
+    const std::size_t fiber =
+        sf.nodes.empty()
+            ? add_straight_fiber(s, *sf.start, *sf.end, sf.diameter,
+                                 sf.elements > 0 ? sf.elements
+                                                 : auto_element_count((*sf.end - *sf.start).norm() /
+                                                                      sf.diameter),
+                                 c.material.density)
+            : add_polyline_fiber(s, sf.nodes, sf.diameter, c.material.density);
+    rest_straight.push_back(sf.rest_straight ? 1 : 0);
+    const std::size_t first = s.first[fiber], last = s.first[fiber + 1];
+    // Initial motion: rigid translation plus rigid rotation about the centre of mass.
+    Vec3 centre = Vec3::Zero();
+    double mass = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      centre += s.mass[i] * s.position[i];
+      mass += s.mass[i];
+    }
+    centre /= mass;
+    for (std::size_t i = first; i < last; ++i) {
+      s.velocity[i] = sf.velocity + sf.angular_velocity.cross(s.position[i] - centre);
+      s.angular_velocity[i] = sf.angular_velocity;
+    }
+    for (int e : sf.fixed) {
+      s.fixed[first + e] = 1;
+      s.velocity[first + e].setZero();
+      s.angular_velocity[first + e].setZero();
+    }
+    for (const SceneLoad& l : sf.forces) s.external_force[first + l.element] += l.value;
+    for (const SceneLoad& l : sf.torques) s.external_torque[first + l.element] += l.value;
+  }
+  return rest_straight;
+}
+
+// The largest speed a contact may see, for the Hertz contact-duration limit: the
+// configured value, or the fastest initial element or wall speed and the free-fall
+// speed across the scene, with a floor of 0.1 m/s.
+double expected_impact_speed(const ExperimentConfig& c, const ElementStore& s) {
+  if (c.numerics.impact_speed) return *c.numerics.impact_speed;
+  double v = 0.1;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double reach = s.half_length[i] + s.radius[i];
+    v = std::max(v, s.velocity[i].norm() + s.angular_velocity[i].norm() * reach);
+    lo = lo.cwiseMin(s.position[i]);
+    hi = hi.cwiseMax(s.position[i]);
+  }
+  for (const SceneWall& w : c.scene.walls) v = std::max(v, w.velocity.norm());
+  if (s.size() > 0) v = std::max(v, std::sqrt(2.0 * c.gravity.norm() * (hi - lo).norm()));
+  return v;
+}
+
+TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s,
+                                const BondStore& b) {
+  std::vector<TimeStepLimit> limits = bond_time_step_limits(s, b, c.material.bond_damping);
+  const MaterialConfig& m = c.material;
+  const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  double r_min = 1e300, m_min = 1e300;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    r_min = std::min(r_min, s.radius[i]);
+    m_min = std::min(m_min, s.mass[i]);
+  }
+  if (s.size() > 0) {
+    limits.push_back({"Rayleigh", rayleigh_time(r_min, m.density, shear_modulus, m.poisson_ratio)});
+    const double e_eff = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
+    limits.push_back({"Hertz contact duration",
+                      hertz_contact_duration(0.5 * m_min, 0.5 * r_min, e_eff,
+                                             expected_impact_speed(c, s))});
+  }
+  TimeStepChoice choice = choose_time_step(limits, c.numerics.time_step_safety);
+  if (c.numerics.time_step) {
+    const double dt = *c.numerics.time_step;
+    if (dt > choice.stability_limit && !c.numerics.force_time_step)
+      throw ConfigError(c.source_file, "numerics.time_step", std::to_string(dt),
+                        "is above the stability limit " + std::to_string(choice.stability_limit) +
+                            " s set by " + choice.set_by +
+                            " (use a smaller value, 'auto', or --force to run anyway)");
+    choice.time_step = dt;
+    choice.set_by = "user";
+  }
+  return choice;
+}
+
+}  // namespace
+
+std::uint64_t steps_for(double duration, double dt) {
+  if (!(duration > 0.0)) return 0;
+  // Round to the nearest whole step, but never round a positive duration down to zero.
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(duration / dt)));
+}
+
+Simulation::Simulation(const ExperimentConfig& config) : config_(config) {
+  if (config_.experiment != ExperimentKind::scene)
+    throw ConfigError(config_.source_file, "experiment", "triaxial",
+                      "the triaxial experiment is not available in this version; use 'scene'");
+  if (!config_.scene.walls.empty())
+    throw ConfigError(config_.source_file, "scene.walls", "",
+                      "walls need the contact model, which is not available in this version");
+  const std::vector<std::uint8_t> rest_straight = build_scene_fibers(config_, elements_);
+  const BondMaterial bond_material{config_.material.youngs_modulus, config_.material.poisson_ratio,
+                                   config_.material.bond_damping};
+  bonds_ = make_bonds(elements_, bond_material, rest_straight);
+  time_step_ = select_time_step(config_, elements_, bonds_);
+  compute_forces();
+}
+
+void Simulation::compute_forces() {
+  elements_.clear_forces();
+  add_body_forces(elements_, config_.gravity, config_.global_damping);
+  compute_bonds(elements_, bonds_);
+}
+
+void Simulation::step() {
+  const double dt = time_step_.time_step;
+  kick(elements_, 0.5 * dt);
+  drift(elements_, dt);
+  compute_forces();
+  kick(elements_, 0.5 * dt);
+  ++steps_;
+  time_ = static_cast<double>(steps_) * dt;  // no accumulated round-off in the clock
+}
+
+void Simulation::advance(double duration) {
+  const std::uint64_t n = steps_for(duration, time_step_.time_step);
+  for (std::uint64_t k = 0; k < n; ++k) step();
+}
+
+double Simulation::kinetic_energy() const { return fiberdem::kinetic_energy(elements_); }
+
+double Simulation::bond_energy() const { return fiberdem::bond_energy(bonds_); }
+
+double Simulation::gravity_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < elements_.size(); ++i)
+    e -= elements_.mass[i] * config_.gravity.dot(elements_.position[i]);
+  return e;
+}
+
+}  // namespace fiberdem

@@ -1,0 +1,63 @@
+// A running simulation: the element store, the bonds and (later) contacts and walls,
+// built from an ExperimentConfig, advanced by the step loop of physics.md section 4:
+//   kick(dt/2) -> drift(dt) -> forces (body loads, bonds, contacts, walls) -> kick(dt/2)
+// Element indexing: the fibers of a scene in the order they are listed; element e of
+// scene fiber k is store index elements().first[k] + e.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "core/element_store.h"
+#include "core/time_step.h"
+#include "fiber/bond_store.h"
+#include "io/config.h"
+
+namespace fiberdem {
+
+class Simulation {
+ public:
+  /// Builds the scene (fibers, fixed elements, loads, initial velocities) and chooses the
+  /// time step. Throws ConfigError when the time step is above the stability limit and
+  /// numerics.force_time_step is off.
+  explicit Simulation(const ExperimentConfig& config);
+
+  /// One time step of length time_step().
+  void step();
+  /// Steps until time() has advanced by `duration` (rounded to whole steps).
+  void advance(double duration);
+
+  double time() const { return time_; }
+  std::uint64_t steps_done() const { return steps_; }
+  double time_step() const { return time_step_.time_step; }
+  const TimeStepChoice& time_step_choice() const { return time_step_; }
+
+  ElementStore& elements() { return elements_; }
+  const ElementStore& elements() const { return elements_; }
+  BondStore& bonds() { return bonds_; }
+  const BondStore& bonds() const { return bonds_; }
+  const ExperimentConfig& config() const { return config_; }
+
+  /// Kinetic energy now, J.
+  double kinetic_energy() const;
+  /// Elastic energy of the bonds at the last force evaluation, J.
+  double bond_energy() const;
+  /// Work done so far by the constant external forces/torques and gravity is not tracked;
+  /// potential energy of gravity, -sum m g.x, J.
+  double gravity_energy() const;
+
+ private:
+  void compute_forces();
+
+  ExperimentConfig config_;
+  ElementStore elements_;
+  BondStore bonds_;
+  TimeStepChoice time_step_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+};
+
+/// Steps needed to cover `duration` with time step dt (at least 1 for duration > 0).
+std::uint64_t steps_for(double duration, double dt);
+
+}  // namespace fiberdem

@@ -1,0 +1,94 @@
+#include "io/result_writer.h"
+
+#include <chrono>
+#include <ctime>
+
+namespace fiberdem {
+
+std::string utc_timestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+ResultWriter::ResultWriter(const std::string& path, const std::string& config_yaml,
+                           const Provenance& p)
+    : file_(h5::File::create(path)) {
+  file_.write_attribute("/", "config", config_yaml);
+  write_provenance(p);
+}
+
+void ResultWriter::write_provenance(const Provenance& p) {
+  const std::string g = "/provenance";
+  if (!file_.exists(g)) file_.write_attribute("/", "format", std::string("fiberdem-result-1"));
+  file_.write_attribute(g, "version", p.version);
+  file_.write_attribute(g, "git_hash", p.git_hash);
+  file_.write_attribute(g, "seed", static_cast<std::int64_t>(p.seed));
+  file_.write_attribute(g, "threads", static_cast<std::int64_t>(p.threads));
+  file_.write_attribute(g, "wall_seconds", p.wall_seconds);
+  file_.write_attribute(g, "time_step", p.time_step);
+  file_.write_attribute(g, "steps", static_cast<std::int64_t>(p.steps));
+  file_.write_attribute(g, "elements", static_cast<std::int64_t>(p.elements));
+  file_.write_attribute(g, "started", p.started);
+  file_.write_attribute(g, "finished", p.finished);
+  file_.write_attribute(g, "status", p.status);
+  file_.flush();
+}
+
+void ResultWriter::write_topology(const ElementStore& s) {
+  std::vector<std::int64_t> first(s.first.begin(), s.first.end());
+  file_.write_dataset("/fibers/first_element", first, {first.size()});
+  file_.write_dataset("/elements/half_length", s.half_length, {s.size()});
+  file_.write_dataset("/elements/radius", s.radius, {s.size()});
+  file_.flush();
+}
+
+void ResultWriter::append_scalar(const std::string& name, double value) {
+  auto it = series_.find(name);
+  if (it == series_.end()) it = series_.emplace(name, file_.appendable("/timeseries/" + name)).first;
+  it->second.append(value);
+}
+
+void ResultWriter::append_positions(const ElementStore& s) {
+  auto it = series_.find("positions");
+  if (it == series_.end())
+    it = series_.emplace("positions", file_.appendable("/timeseries/positions", {s.size(), 3})).first;
+  std::vector<double> row(3 * s.size());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int d = 0; d < 3; ++d) row[3 * i + d] = s.position[i][d];
+  it->second.append(row.data());
+}
+
+void ResultWriter::flush() { file_.flush(); }
+
+void ResultWriter::write_dataset(const std::string& path, const std::vector<double>& data,
+                                 const h5::Dims& dims) {
+  file_.write_dataset(path, data, dims);
+}
+
+void ResultWriter::write_final_state(const ElementStore& s) {
+  const std::size_t n = s.size();
+  std::vector<double> x(3 * n), q(4 * n), v(3 * n), w(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      x[3 * i + d] = s.position[i][d];
+      v[3 * i + d] = s.velocity[i][d];
+      w[3 * i + d] = s.angular_velocity[i][d];
+    }
+    const Quat& o = s.orientation[i];
+    q[4 * i + 0] = o.w();
+    q[4 * i + 1] = o.x();
+    q[4 * i + 2] = o.y();
+    q[4 * i + 3] = o.z();
+  }
+  file_.write_dataset("/final/positions", x, {n, 3});
+  file_.write_dataset("/final/orientations", q, {n, 4});
+  file_.write_dataset("/final/velocities", v, {n, 3});
+  file_.write_dataset("/final/angular_velocities", w, {n, 3});
+  file_.flush();
+}
+
+}  // namespace fiberdem

@@ -1,0 +1,65 @@
+// The HDF5 result file of one run, laid out as the interface contract says
+// (shared design: interface.md, "Result file"). The file is written as the run goes:
+// config, provenance and topology at the start, time-series rows flushed at every
+// sample, the final state and the closing provenance at the end, so a run that dies
+// leaves a readable file with everything up to its last sample.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/element_store.h"
+#include "io/h5_file.h"
+
+namespace fiberdem {
+
+struct Provenance {
+  std::string version, git_hash;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  double time_step = 0.0;
+  std::uint64_t elements = 0;
+  std::string started;  ///< ISO 8601, UTC
+  // Set when the run ends.
+  std::uint64_t steps = 0;
+  double wall_seconds = 0.0;
+  std::string finished;  ///< ISO 8601, UTC; "" while running
+  std::string status = "running";  ///< running | completed | failed: <reason>
+};
+
+class ResultWriter {
+ public:
+  /// Creates (truncates) the file and writes /config and the opening /provenance.
+  ResultWriter(const std::string& path, const std::string& config_yaml, const Provenance& p);
+
+  /// /fibers/first_element, /elements/half_length, /elements/radius.
+  void write_topology(const ElementStore& store);
+
+  /// Appends one row to /timeseries/<name> (created on first use as a scalar series).
+  void append_scalar(const std::string& name, double value);
+  /// Appends the positions of every element as one (N x 3) row of /timeseries/positions.
+  void append_positions(const ElementStore& store);
+  /// Makes every appended row durable.
+  void flush();
+
+  /// /final/positions, orientations (w, x, y, z), velocities, angular_velocities.
+  void write_final_state(const ElementStore& store);
+  /// Writes any extra dataset (e.g. /final/bond_axial_force).
+  void write_dataset(const std::string& path, const std::vector<double>& data, const h5::Dims& dims);
+
+  /// Rewrites /provenance with the closing fields and flushes.
+  void write_provenance(const Provenance& p);
+
+  const std::string& path() const { return file_.path(); }
+
+ private:
+  h5::File file_;
+  std::map<std::string, h5::AppendableDataset> series_;
+};
+
+/// Current UTC time as ISO 8601 (seconds).
+std::string utc_timestamp();
+
+}  // namespace fiberdem

@@ -1,0 +1,363 @@
+#include "io/yaml_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/config_error.h"
+
+namespace fiberdem {
+
+namespace {
+
+// A written value longer than this is cut in messages: a 500-node polyline would
+// otherwise bury the rule.
+constexpr std::size_t kMaxWrittenLength = 80;
+
+bool is_quoted(const YAML::Node& node) {
+  // yaml-cpp tags plain scalars "?" and quoted ones "!" (the non-specific tags of the spec).
+  return node.Tag() == "!";
+}
+
+bool parse_double(const std::string& text, double& out) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;  // YAML allows "+1.5"; from_chars does not
+  if (first == last) return false;
+  const auto [ptr, ec] = std::from_chars(first, last, out);
+  return ec == std::errc() && ptr == last;
+}
+
+bool is_boolean_word(const std::string& s) {
+  static const std::set<std::string> words = {"true",  "false", "True", "False", "TRUE", "FALSE",
+                                              "yes",   "no",    "Yes",  "No",    "YES",  "NO",
+                                              "on",    "off",   "On",   "Off",   "ON",   "OFF"};
+  return words.count(s) > 0;
+}
+
+// What the node is, for "must be a number, not a sequence".
+std::string kind_of(const YAML::Node& node) {
+  if (!node.IsDefined()) return "missing";
+  if (node.IsNull()) return "null";
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a map";
+  if (is_quoted(node)) return "a quoted string";
+  double x;
+  if (parse_double(node.Scalar(), x)) return "a number";
+  if (is_boolean_word(node.Scalar())) return "a boolean";
+  return "a string";
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  // Levenshtein distance, one row at a time.
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
+  return s;
+}
+
+}  // namespace
+
+bool Interval::contains(double x) const {
+  const bool above_lo = lo_inclusive ? x >= lo : x > lo;
+  const bool below_hi = hi_inclusive ? x <= hi : x < hi;
+  return above_lo && below_hi;
+}
+
+std::string Interval::rule() const {
+  if (std::isinf(hi)) return std::string("must be ") + (lo_inclusive ? ">= " : "> ") + format_number(lo);
+  if (std::isinf(lo)) return std::string("must be ") + (hi_inclusive ? "<= " : "< ") + format_number(hi);
+  return std::string("must be in ") + (lo_inclusive ? "[" : "(") + format_number(lo) + ", " +
+         format_number(hi) + (hi_inclusive ? "]" : ")");
+}
+
+std::string format_number(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+std::string closest_word(const std::string& word, const std::vector<std::string>& options) {
+  const std::string w = lower(word);
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const auto& option : options) {
+    const std::string o = lower(option);
+    std::size_t d = edit_distance(w, o);
+    // A prefix of a longer key ("elements" for "elements_per_fiber") is a likely slip too.
+    if (w.size() >= 4 && (o.starts_with(w) || w.starts_with(o))) d = std::min<std::size_t>(d, 1);
+    if (d < best_distance) best_distance = d, best = option;
+  }
+  // Allow about one typo per four letters: close enough to be meant, far enough that a
+  // short unrelated key is not "corrected" into another.
+  const std::size_t limit = w.size() <= 4 ? 1 : (w.size() <= 8 ? 2 : 3);
+  return best_distance <= limit ? best : std::string();
+}
+
+std::string unknown_key_rule(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string suggestion = closest_word(key, allowed);
+  if (!suggestion.empty()) return "unknown key; did you mean '" + suggestion + "'?";
+  return "unknown key; allowed keys here: " + join(allowed);
+}
+
+std::string written(const YAML::Node& node) {
+  if (!node.IsDefined()) return "";
+  if (node.IsNull()) return "null";
+  std::string text;
+  if (node.IsScalar()) {
+    text = is_quoted(node) ? "\"" + node.Scalar() + "\"" : node.Scalar();
+  } else {
+    YAML::Emitter out;
+    out.SetSeqFormat(YAML::Flow);
+    out.SetMapFormat(YAML::Flow);
+    out << node;
+    text = out.c_str();
+  }
+  if (text.size() > kMaxWrittenLength) text = text.substr(0, kMaxWrittenLength - 3) + "...";
+  return text;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path, "", "", "cannot read: is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "", std::string("cannot open file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, "", "", "cannot read file");
+  return text.str();
+}
+
+YAML::Node load_yaml_document(const std::string& text, const std::string& file_label) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    // yaml-cpp counts lines and columns from 0; editors count from 1.
+    throw ConfigError(file_label, "", "",
+                      "not valid YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                          std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (documents.size() > 1)
+    throw ConfigError(file_label, "", "",
+                      "holds " + std::to_string(documents.size()) +
+                          " YAML documents (separated by ---); a configuration file holds one");
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string path, std::string file)
+    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+
+void YamlReader::fail(const std::string& rule) const {
+  throw ConfigError(file_, path_, written(node_), rule);
+}
+
+void YamlReader::expect_map() const {
+  if (!present()) fail("required key missing");
+  if (!node_.IsMap() && !node_.IsNull()) fail("must be a map of keys, not " + kind_of(node_));
+}
+
+void YamlReader::check_keys(const std::vector<std::string>& allowed,
+                            const std::vector<std::string>& foreign,
+                            const std::string& foreign_rule) const {
+  expect_map();
+  if (node_.IsNull()) return;
+  std::set<std::string> seen;
+  const YAML::Node& map = node_;
+  for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) fail("map keys must be plain names, not " + kind_of(entry.first));
+    const std::string key = entry.first.Scalar();
+    const std::string key_path = path_.empty() ? key : path_ + "." + key;
+    if (!seen.insert(key).second)
+      throw ConfigError(file_, key_path, written(entry.second), "duplicate key");
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    if (std::find(foreign.begin(), foreign.end(), key) != foreign.end())
+      throw ConfigError(file_, key_path, "", foreign_rule);
+    throw ConfigError(file_, key_path, "", unknown_key_rule(key, allowed));
+  }
+}
+
+bool YamlReader::has(const std::string& key) const {
+  expect_map();
+  return child(key).present();
+}
+
+YamlReader YamlReader::child(const std::string& key) const {
+  const std::string key_path = path_.empty() ? key : path_ + "." + key;
+  if (!present() || !node_.IsMap()) return YamlReader(YAML::Node(YAML::NodeType::Undefined), key_path, file_);
+  const YAML::Node& map = node_;  // const look-up: never inserts the key
+  return YamlReader(map[key], key_path, file_);
+}
+
+YamlReader YamlReader::require(const std::string& key) const {
+  expect_map();
+  YamlReader c = child(key);
+  if (!c.present()) c.fail("required key missing");
+  return c;
+}
+
+std::vector<std::string> YamlReader::keys() const {
+  expect_map();
+  std::vector<std::string> result;
+  if (node_.IsNull()) return result;
+  const YAML::Node& map = node_;
+  for (const auto& entry : map) result.push_back(entry.first.Scalar());
+  return result;
+}
+
+std::size_t YamlReader::sequence_size() const {
+  if (!present()) fail("required key missing");
+  if (node_.IsNull()) return 0;
+  if (!node_.IsSequence()) fail("must be a sequence, not " + kind_of(node_));
+  return node_.size();
+}
+
+YamlReader YamlReader::element(std::size_t index) const {
+  const YAML::Node& sequence = node_;
+  return YamlReader(sequence[index], path_ + "[" + std::to_string(index) + "]", file_);
+}
+
+void YamlReader::expect_scalar(const char* what) const {
+  if (!present()) fail("required key missing");
+  if (!node_.IsScalar()) fail(std::string("must be ") + what + ", not " + kind_of(node_));
+}
+
+bool YamlReader::is_word(const std::string& word) const {
+  return present() && node_.IsScalar() && node_.Scalar() == word;
+}
+
+double YamlReader::number() const {
+  expect_scalar("a number");
+  if (is_quoted(node_)) fail("must be a number, not a quoted string");
+  double x = 0.0;
+  if (!parse_double(node_.Scalar(), x)) fail("must be a number, not " + kind_of(node_));
+  if (!std::isfinite(x)) fail("must be a finite number");
+  return x;
+}
+
+double YamlReader::number(const Interval& range) const {
+  const double x = number();
+  if (!range.contains(x)) fail(range.rule());
+  return x;
+}
+
+long long YamlReader::integer(long long min, long long max) const {
+  const std::string range_rule =
+      max == std::numeric_limits<long long>::max()
+          ? "must be an integer >= " + std::to_string(min)
+          : "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  expect_scalar("an integer");
+  if (is_quoted(node_)) fail("must be an integer, not a quoted string");
+  const std::string& s = node_.Scalar();
+  const char* first = s.data();
+  const char* last = first + s.size();
+  if (first != last && *first == '+') ++first;
+  long long value = 0;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec == std::errc::result_out_of_range) fail(range_rule);
+  if (ec != std::errc() || ptr != last || first == last) {
+    double x;
+    if (parse_double(s, x)) fail("must be an integer (a whole number written without a point)");
+    fail("must be an integer, not " + kind_of(node_));
+  }
+  if (value < min || value > max) fail(range_rule);
+  return value;
+}
+
+bool YamlReader::boolean() const {
+  expect_scalar("true or false");
+  const std::string& s = node_.Scalar();
+  if (is_quoted(node_) || !is_boolean_word(s)) fail("must be true or false");
+  const std::string l = lower(s);
+  return l == "true" || l == "yes" || l == "on";
+}
+
+std::string YamlReader::text() const {
+  if (!present()) fail("required key missing");
+  if (node_.IsNull()) fail("must be a string, not null");
+  if (!node_.IsScalar()) fail("must be a string, not " + kind_of(node_));
+  return node_.Scalar();
+}
+
+std::string YamlReader::choice(const std::vector<std::string>& options) const {
+  const std::string value = text();
+  if (std::find(options.begin(), options.end(), value) != options.end()) return value;
+  const std::string suggestion = closest_word(value, options);
+  fail("must be one of: " + join(options) +
+       (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?"));
+}
+
+Vec3 YamlReader::vec3() const {
+  if (!present()) fail("required key missing");
+  if (!node_.IsSequence()) fail("must be a 3-vector [x, y, z], not " + kind_of(node_));
+  if (node_.size() != 3)
+    fail("must be a 3-vector [x, y, z], not a sequence of " + std::to_string(node_.size()));
+  return Vec3(element(0).number(), element(1).number(), element(2).number());
+}
+
+int YamlReader::count_or_auto() const {
+  if (is_word("auto")) return 0;
+  try {
+    return static_cast<int>(integer(1, std::numeric_limits<int>::max()));
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.file(), e.key(), e.value(), e.rule() + ", or auto");
+  }
+}
+
+std::optional<double> YamlReader::number_or_auto(const Interval& range) const {
+  if (is_word("auto")) return std::nullopt;
+  try {
+    return number(range);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.file(), e.key(), e.value(), e.rule() + ", or auto");
+  }
+}
+
+void YamlReader::read(const std::string& key, double& out, const Interval& range) const {
+  if (has(key)) out = child(key).number(range);
+}
+
+void YamlReader::read(const std::string& key, int& out, long long min, long long max) const {
+  if (has(key)) out = static_cast<int>(child(key).integer(min, max));
+}
+
+void YamlReader::read(const std::string& key, bool& out) const {
+  if (has(key)) out = child(key).boolean();
+}
+
+void YamlReader::read(const std::string& key, std::string& out) const {
+  if (has(key)) out = child(key).text();
+}
+
+void YamlReader::read(const std::string& key, Vec3& out) const {
+  if (has(key)) out = child(key).vec3();
+}
+
+}  // namespace fiberdem
