@@ -23,8 +23,10 @@ void kick(ElementStore& s, double h) {
     s.velocity[i] += (h / s.mass[i]) * s.force[i];
     const Vec3 a = body_axis(s.orientation[i]);
     const double ia = s.inertia_axial[i], it = s.inertia_transverse[i];
-    const Vec3 l = momentum_from_angular_velocity(a, s.angular_velocity[i], ia, it) + h * s.torque[i];
-    s.angular_velocity[i] = angular_velocity_from_momentum(a, l, ia, it);
+    // w += I_lab^-1 (h T): the same as L += h T, w = I_lab^-1 L, but without the round trip
+    // w -> L -> w, whose rounded constants (1/I_a - 1/I_t vs I_a - I_t) bias the axial
+    // component by a fixed few ulps per step (a steady 3e-15/step energy drift when T = 0).
+    s.angular_velocity[i] += angular_velocity_from_momentum(a, h * s.torque[i], ia, it);
   }
 }
 
@@ -45,8 +47,10 @@ void drift(ElementStore& s, double dt) {
     const Quat precession = quat_from_rotation_vector((dt / it) * l);
     const Quat q_new = (precession * spin * q).normalized();
     s.orientation[i] = q_new;
-    // L is constant during the free flow; express w in the new orientation.
-    s.angular_velocity[i] = angular_velocity_from_momentum(body_axis(q_new), l, ia, it);
+    // L is constant during the free flow and w = L/I_t + (1/I_a - 1/I_t)(a.L) a, so the new
+    // w is the old one rotated by the precession (exact; recomputing it from L and the new
+    // axis would add the biased round trip described in kick()).
+    s.angular_velocity[i] = precession * w;
   }
 }
 

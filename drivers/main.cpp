@@ -3,6 +3,7 @@
 // 1 a run that failed after it started (its partial result file stays readable).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -57,6 +58,8 @@ int check_command(const std::string& config_path, const std::vector<std::string>
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Logs go to standard error; standard output carries results (the result path, tables).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("fiberdem"));
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
   CLI::App app{"fiberdem: DEM of flexible fiber packings (sphero-cylinder chains with elastic bonds)"};
   app.require_subcommand(0, 1);

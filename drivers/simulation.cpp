@@ -86,6 +86,12 @@ TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s
                                              expected_impact_speed(c, s))});
   }
   TimeStepChoice choice = choose_time_step(limits, c.numerics.time_step_safety);
+  if (!c.numerics.time_step && c.output.sample_time) {
+    // Shrink the automatic step to a whole fraction of the sampling interval, so samples
+    // fall exactly on multiples of sample_time (the step only ever gets smaller).
+    const double sample = *c.output.sample_time;
+    choice.time_step = sample / std::ceil(sample / choice.time_step * (1.0 - 1e-12));
+  }
   if (c.numerics.time_step) {
     const double dt = *c.numerics.time_step;
     if (dt > choice.stability_limit && !c.numerics.force_time_step)

@@ -24,9 +24,8 @@ std::string trim(const std::string& s) {
 }
 
 bool is_index(const std::string& s) {
-  return !s.empty() && s.size() < 10 && std::all_of(s.begin(), s.end(), [](char c) {
-    return c >= '0' && c <= '9';
-  });
+  return !s.empty() && s.size() < 10 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 // "scene.fibers[0].diameter" and "scene.fibers.0.diameter" -> scene, fibers, 0, diameter.
@@ -79,9 +78,9 @@ void apply_override(YAML::Node& root, const std::string& dotted_key, const std::
   try {
     value = YAML::Load(value_yaml);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(file_label, dotted_key, value_yaml,
-                      "the value is not valid YAML (column " + std::to_string(e.mark.column + 1) +
-                          "): " + e.msg);
+    throw ConfigError(
+        file_label, dotted_key, value_yaml,
+        "the value is not valid YAML (column " + std::to_string(e.mark.column + 1) + "): " + e.msg);
   }
 
   // Work on a copy so that a failure half-way leaves the caller's tree untouched.
@@ -135,9 +134,9 @@ void apply_override(YAML::Node& root, const std::string& dotted_key, const std::
       next.reset(current[step.name]);
       pattern += (pattern.empty() ? "" : ".") + step.name;
     } else {
-      throw ConfigError(file_label, parent, written(current),
-                        "is a value, not a map or sequence: cannot set '" + step.name +
-                            "' inside it");
+      throw ConfigError(
+          file_label, parent, written(current),
+          "is a value, not a map or sequence: cannot set '" + step.name + "' inside it");
     }
     current.reset(next);
   }

@@ -59,7 +59,8 @@ FibersConfig parse_fibers(const YamlReader& f, const MaterialConfig& material) {
   c.diameter = f.require("diameter").number(Interval::above(0.0));
   // AR >= 1 is what keeps the element axis length Lc = (AR - 1) d / N non-negative.
   c.aspect_ratio = f.require("aspect_ratio").number(Interval::at_least(1.0));
-  if (f.has("elements_per_fiber")) c.elements_per_fiber = f.child("elements_per_fiber").count_or_auto();
+  if (f.has("elements_per_fiber"))
+    c.elements_per_fiber = f.child("elements_per_fiber").count_or_auto();
   if (c.elements_per_fiber > 1 && c.aspect_ratio - 1.0 <= kSphereTolerance)
     f.child("elements_per_fiber")
         .fail("a fiber of aspect ratio 1 is a sphere: elements_per_fiber must be 1 (or auto)");
@@ -142,8 +143,8 @@ void check_file_stem(const YamlReader& r, const std::string& name) {
 
 std::string default_name(const std::string& file_label) {
   const std::string stem = std::filesystem::path(file_label).stem().string();
-  const bool usable = !stem.empty() && stem != "." && stem != ".." &&
-                      stem.find('\\') == std::string::npos;
+  const bool usable =
+      !stem.empty() && stem != "." && stem != ".." && stem.find('\\') == std::string::npos;
   return usable ? stem : "experiment";
 }
 
@@ -156,6 +157,8 @@ ExperimentConfig build_experiment(const YAML::Node& tree, const std::string& fil
   if (!tree.IsMap()) root.fail("the top level must be a map of keys (experiment: ..., ...)");
 
   ExperimentConfig c;
+  // A misspelt `experiment` key is better reported as a typo than as a missing key.
+  if (!root.has("experiment")) root.check_keys(config_schema::all(""));
   const std::string kind_name = root.require("experiment").choice({"triaxial", "scene"});
   const ExperimentKind kind =
       kind_name == "triaxial" ? ExperimentKind::triaxial : ExperimentKind::scene;
@@ -194,7 +197,8 @@ std::string emit_tree(const YAML::Node& tree, const std::string& name) {
     out << tree;
   } else {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << name;
-    for (const auto& entry : tree) out << YAML::Key << entry.first << YAML::Value << entry.second;
+    for (const auto& entry : tree)
+      out << YAML::Key << entry.first << YAML::Value << entry.second;
     out << YAML::EndMap;
   }
   return std::string(out.c_str()) + "\n";

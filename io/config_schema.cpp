@@ -109,7 +109,8 @@ std::vector<std::string> foreign(std::string_view pattern, ExperimentKind kind) 
 std::vector<std::string> all(std::string_view pattern) {
   std::vector<std::string> names;
   if (const auto* keys = keys_at(pattern))
-    for (const Key& k : *keys) names.emplace_back(k.name);
+    for (const Key& k : *keys)
+      names.emplace_back(k.name);
   return names;
 }
 

@@ -10,6 +10,7 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace fiberdem::h5 {
@@ -19,8 +20,8 @@ struct FileState;
 
 struct AppendState {
   FileState* file = nullptr;
-  std::string path;  // normalised
-  H5::DataSet dataset;
+  std::string path;                    // normalised
+  std::optional<H5::DataSet> dataset;  // optional: H5 objects are constructed, never assigned
   Dims row_shape;
   std::size_t row_size = 1;        // product(row_shape): doubles per row
   std::uint64_t rows_on_disk = 0;  // rows written by the last flush
@@ -28,6 +29,8 @@ struct AppendState {
 };
 
 struct FileState {
+  FileState(const std::string& file_path, unsigned flags)
+      : file(file_path, flags), path(file_path), writable(flags != H5F_ACC_RDONLY) {}
   H5::H5File file;
   std::string path;
   bool writable = false;
@@ -35,7 +38,6 @@ struct FileState {
   // unique_ptr: handles point at these, so their addresses must not move.
   std::vector<std::unique_ptr<AppendState>> appendables;
 
-  FileState() = default;
   FileState(const FileState&) = delete;
   FileState& operator=(const FileState&) = delete;
   ~FileState();
@@ -136,21 +138,19 @@ H5O_type_t object_type(const H5::H5File& file, const std::vector<std::string>& p
 }
 
 // The group made of the first `count` parts, creating missing groups when `create`.
+// (Walks absolute prefixes: the HDF5 C++ objects warn on assignment, so none is reassigned.)
 H5::Group require_group(const FileState& s, const char* operation,
                         const std::vector<std::string>& parts, std::size_t count, bool create) {
-  H5::Group group = s.file.openGroup("/");
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::string& name = parts[i];
-    if (!group.nameExists(name)) {
-      if (!create) fail(s.path, operation, join(parts, i + 1), "no such group");
-      group = group.createGroup(name);
-    } else if (group.childObjType(name) == H5O_TYPE_GROUP) {
-      group = group.openGroup(name);
-    } else {
-      fail(s.path, operation, join(parts, i + 1), "exists and is not a group");
+  for (std::size_t i = 1; i <= count; ++i) {
+    const std::string prefix = join(parts, i);
+    if (!s.file.nameExists(prefix)) {
+      if (!create) fail(s.path, operation, prefix, "no such group");
+      s.file.createGroup(prefix);
+    } else if (s.file.childObjType(prefix) != H5O_TYPE_GROUP) {
+      fail(s.path, operation, prefix, "exists and is not a group");
     }
   }
-  return group;
+  return s.file.openGroup(join(parts, count));
 }
 
 void require_writable(const FileState& s, const char* operation, const std::string& object) {
@@ -303,14 +303,14 @@ void drain(AppendState& a) {
     const hsize_t new_rows = a.pending.size() / a.row_size;
     std::vector<hsize_t> extent{a.rows_on_disk + new_rows};
     extent.insert(extent.end(), a.row_shape.begin(), a.row_shape.end());
-    a.dataset.extend(extent.data());
+    a.dataset->extend(extent.data());
     std::vector<hsize_t> start(extent.size(), 0), count(extent);
     start[0] = a.rows_on_disk;
     count[0] = new_rows;
-    H5::DataSpace file_space = a.dataset.getSpace();
+    H5::DataSpace file_space = a.dataset->getSpace();
     file_space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
     const H5::DataSpace memory_space(static_cast<int>(count.size()), count.data());
-    a.dataset.write(a.pending.data(), H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
+    a.dataset->write(a.pending.data(), H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
   });
   a.rows_on_disk += a.pending.size() / a.row_size;
   a.pending.clear();
@@ -407,13 +407,9 @@ namespace {
 
 std::unique_ptr<FileState> open_file(const std::string& path, const char* operation, unsigned flags,
                                      bool must_exist) {
-  auto s = std::make_unique<FileState>();
-  s->path = path;
-  s->writable = flags != H5F_ACC_RDONLY;
   std::error_code ec;
   if (must_exist && !std::filesystem::exists(path, ec)) fail(path, operation, "/", "no such file");
-  guarded(path, operation, "/", [&] { s->file = H5::H5File(path, flags); });
-  return s;
+  return guarded(path, operation, "/", [&] { return std::make_unique<FileState>(path, flags); });
 }
 
 }  // namespace
@@ -573,15 +569,15 @@ AppendableDataset File::appendable(const std::string& path, const Dims& row_shap
       // Continue an existing series; it must be what appendable() would have created.
       if (parent.childObjType(leaf) != H5O_TYPE_DATASET)
         fail(s.path, op, where, "exists and is not a dataset");
-      a->dataset = parent.openDataSet(leaf);
-      const H5::DataSpace space = a->dataset.getSpace();
+      a->dataset.emplace(parent.openDataSet(leaf));
+      const H5::DataSpace space = a->dataset->getSpace();
       std::vector<hsize_t> extent(static_cast<std::size_t>(space.getSimpleExtentNdims()));
       std::vector<hsize_t> max_extent(extent.size());
       if (!extent.empty()) space.getSimpleExtentDims(extent.data(), max_extent.data());
       const bool shape_ok = static_cast<int>(extent.size()) == rank &&
                             std::equal(row_shape.begin(), row_shape.end(), extent.begin() + 1) &&
                             max_extent[0] == H5S_UNLIMITED;
-      if (!shape_ok || a->dataset.getTypeClass() != H5T_FLOAT)
+      if (!shape_ok || a->dataset->getTypeClass() != H5T_FLOAT)
         fail(s.path, op, where,
              "exists and is not an extendable dataset of doubles with rows of shape " +
                  shape_text(row_shape));
@@ -599,7 +595,7 @@ AppendableDataset File::appendable(const std::string& path, const Dims& row_shap
       H5::DSetCreatPropList properties;
       properties.setChunk(rank, chunk.data());
       const H5::DataSpace space(rank, extent.data(), max_extent.data());
-      a->dataset = parent.createDataSet(leaf, H5::PredType::IEEE_F64LE, space, properties);
+      a->dataset.emplace(parent.createDataSet(leaf, H5::PredType::IEEE_F64LE, space, properties));
     }
   });
   s.appendables.push_back(std::move(a));
@@ -609,8 +605,7 @@ AppendableDataset File::appendable(const std::string& path, const Dims& row_shap
 
 void File::flush() {
   FileState& s = state();
-  require_writable(s, "flush", "/");
-  s.flush();
+  if (s.writable) s.flush();  // a read-only file has nothing to write
 }
 
 void File::close() {

@@ -33,6 +33,8 @@
 //     that window is short but not zero. Rename-on-completion (the sweep) covers it.
 //   - "On disk" means handed to the operating system (write(2)); it survives the death of
 //     the process, not a power failure (no fsync).
+// Other processes: HDF5 1.10 locks a file open for writing, so h5py cannot open a running
+// result file unless HDF5_USE_FILE_LOCKING=FALSE is set; it then sees the last flushed state.
 // Deleted or overwritten datasets leave unused space in the file (HDF5 1.10 does not
 // reclaim it across sessions); result files overwrite little, so this is not repacked.
 //
@@ -158,6 +160,7 @@ class File {
 
   // Writes the pending rows of every appendable, then H5Fflush of the whole file: everything
   // appended so far is on disk and the file is consistent (see the note at the top).
+  // Does nothing on a file opened with open_read.
   void flush();
 
   // Flush and close now, throwing on failure; afterwards the File is closed and every other

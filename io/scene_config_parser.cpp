@@ -73,7 +73,8 @@ void parse_nodes_form(const YamlReader& f, SceneFiber& fiber) {
   const YamlReader nodes = f.child("nodes");
   const std::size_t count = nodes.sequence_size();
   if (count < 2) nodes.fail("must list at least 2 cap centres (N + 1 points for N elements)");
-  for (std::size_t k = 0; k < count; ++k) fiber.nodes.push_back(nodes.element(k).vec3());
+  for (std::size_t k = 0; k < count; ++k)
+    fiber.nodes.push_back(nodes.element(k).vec3());
   // Only a single element may have zero length (a sphere): a zero-length joint segment
   // in a chain has no direction to orient its element and its bonds.
   if (count > 2)
@@ -82,7 +83,8 @@ void parse_nodes_form(const YamlReader& f, SceneFiber& fiber) {
         nodes.element(k).fail("coincides with nodes[" + std::to_string(k - 1) +
                               "]: consecutive cap centres of a multi-element fiber must differ");
   fiber.elements = static_cast<int>(count - 1);
-  if (f.has("rest")) fiber.rest_straight = f.child("rest").choice({"straight", "as_given"}) == "straight";
+  if (f.has("rest"))
+    fiber.rest_straight = f.child("rest").choice({"straight", "as_given"}) == "straight";
 }
 
 SceneFiber parse_fiber(const YamlReader& f) {
@@ -126,7 +128,8 @@ SceneConfig parse_scene_section(const YamlReader& scene) {
   const YamlReader fibers = scene.require("fibers");
   const std::size_t count = fibers.sequence_size();
   if (count == 0) fibers.fail("must list at least one fiber");
-  for (std::size_t i = 0; i < count; ++i) config.fibers.push_back(parse_fiber(fibers.element(i)));
+  for (std::size_t i = 0; i < count; ++i)
+    config.fibers.push_back(parse_fiber(fibers.element(i)));
   if (scene.has("walls")) {
     const YamlReader walls = scene.child("walls");
     for (std::size_t i = 0; i < walls.sequence_size(); ++i)

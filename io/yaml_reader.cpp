@@ -35,9 +35,9 @@ bool parse_double(const std::string& text, double& out) {
 }
 
 bool is_boolean_word(const std::string& s) {
-  static const std::set<std::string> words = {"true",  "false", "True", "False", "TRUE", "FALSE",
-                                              "yes",   "no",    "Yes",  "No",    "YES",  "NO",
-                                              "on",    "off",   "On",   "Off",   "ON",   "OFF"};
+  static const std::set<std::string> words = {"true", "false", "True", "False", "TRUE", "FALSE",
+                                              "yes",  "no",    "Yes",  "No",    "YES",  "NO",
+                                              "on",   "off",   "On",   "Off",   "ON",   "OFF"};
   return words.count(s) > 0;
 }
 
@@ -63,7 +63,8 @@ std::string lower(std::string s) {
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   // Levenshtein distance, one row at a time.
   std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     std::size_t diagonal = row[0];
     row[0] = i;
@@ -78,7 +79,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 std::string join(const std::vector<std::string>& words) {
   std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
+  for (const auto& w : words)
+    s += (s.empty() ? "" : ", ") + w;
   return s;
 }
 
@@ -91,8 +93,10 @@ bool Interval::contains(double x) const {
 }
 
 std::string Interval::rule() const {
-  if (std::isinf(hi)) return std::string("must be ") + (lo_inclusive ? ">= " : "> ") + format_number(lo);
-  if (std::isinf(lo)) return std::string("must be ") + (hi_inclusive ? "<= " : "< ") + format_number(hi);
+  if (std::isinf(hi))
+    return std::string("must be ") + (lo_inclusive ? ">= " : "> ") + format_number(lo);
+  if (std::isinf(lo))
+    return std::string("must be ") + (hi_inclusive ? "<= " : "< ") + format_number(hi);
   return std::string("must be in ") + (lo_inclusive ? "[" : "(") + format_number(lo) + ", " +
          format_number(hi) + (hi_inclusive ? "]" : ")");
 }
@@ -148,7 +152,8 @@ std::string read_text_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(path, "", "", "cannot read: is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "", "", std::string("cannot open file: ") + std::strerror(errno));
+  if (!in)
+    throw ConfigError(path, "", "", std::string("cannot open file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path, "", "", "cannot read file");
@@ -211,7 +216,8 @@ bool YamlReader::has(const std::string& key) const {
 
 YamlReader YamlReader::child(const std::string& key) const {
   const std::string key_path = path_.empty() ? key : path_ + "." + key;
-  if (!present() || !node_.IsMap()) return YamlReader(YAML::Node(YAML::NodeType::Undefined), key_path, file_);
+  if (!present() || !node_.IsMap())
+    return YamlReader(YAML::Node(YAML::NodeType::Undefined), key_path, file_);
   const YAML::Node& map = node_;  // const look-up: never inserts the key
   return YamlReader(map[key], key_path, file_);
 }
@@ -228,7 +234,8 @@ std::vector<std::string> YamlReader::keys() const {
   std::vector<std::string> result;
   if (node_.IsNull()) return result;
   const YAML::Node& map = node_;
-  for (const auto& entry : map) result.push_back(entry.first.Scalar());
+  for (const auto& entry : map)
+    result.push_back(entry.first.Scalar());
   return result;
 }
 
@@ -257,6 +264,9 @@ double YamlReader::number() const {
   expect_scalar("a number");
   if (is_quoted(node_)) fail("must be a number, not a quoted string");
   double x = 0.0;
+  // YAML's own spellings of infinity and not-a-number are numbers, just not usable ones.
+  static const std::set<std::string> non_finite = {".inf", "+.inf", "-.inf", ".nan"};
+  if (non_finite.count(lower(node_.Scalar())) > 0) fail("must be a finite number");
   if (!parse_double(node_.Scalar(), x)) fail("must be a number, not " + kind_of(node_));
   if (!std::isfinite(x)) fail("must be a finite number");
   return x;

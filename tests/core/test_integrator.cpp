@@ -135,7 +135,9 @@ TEST_CASE("torque-free sphere rotates about L at |L|/I", "[core][integrator]") {
   ElementStore s;
   const Quat q0(Eigen::AngleAxisd(1.1, Vec3(0.3, -0.4, 0.8).normalized()));
   s.add_element(Vec3::Zero(), q0, 1e-3, 0.0, 1000.0);
-  REQUIRE(s.inertia_axial[0] == s.inertia_transverse[0]);  // the spin term vanishes exactly
+  // I_a and I_t of a sphere agree to an ulp (same terms, different order), so the spin term
+  // (1/I_a - 1/I_t) is at most ~eps |w| and the motion is the rotation about L.
+  REQUIRE(s.inertia_axial[0] == Approx(s.inertia_transverse[0]).epsilon(1e-15));
   const Vec3 w0(3.0, -7.0, 2.0);
   s.angular_velocity[0] = w0;
   const double dt = 1e-4;
@@ -188,13 +190,14 @@ TEST_CASE("torque-free capsule follows the analytic symmetric top", "[core][inte
   report("capsule, max relative kinetic-energy drift over 1e5 steps", max_energy_drift);
   report("capsule, max relative |L| drift over 1e5 steps", max_momentum_drift);
   report("capsule, max drift of the cone angle cos(a, L)", max_cone_drift);
-  // Energy and L are conserved by the exact flow; only the conversions w <-> L (a few eps
-  // each, twice per step) round. Linear worst-case accumulation over 1e5 steps: ~1e-10;
-  // the measured drift is ~1e-13 (random-walk growth), so 1e-10 cannot hide a real error,
-  // which would show as O(dt^2) ~ 1e-3 or a steady growth.
-  CHECK(max_energy_drift < 1e-10);
-  CHECK(max_momentum_drift < 1e-10);
-  CHECK(max_cone_drift < 1e-10);
+  // Energy and L are conserved by the exact flow; only roundings of a few ulps per step
+  // remain, and they are uncorrelated: a random walk of ~sqrt(1e5) ulps ~ 1e-13 (measured
+  // 4e-13). The bound 1e-11 is one ulp (1.1e-16) per step adding up coherently over 1e5
+  // steps: it fails for a systematic rounding bias (the former w -> L -> w round trip
+  // drifted 3e-10) and for any true O(dt^2) non-conservation (~1e-3 here).
+  CHECK(max_energy_drift < 1e-11);
+  CHECK(max_momentum_drift < 1e-11);
+  CHECK(max_cone_drift < 1e-11);
 
   // Precession: the axis turns about L_hat by exactly |L| t / I_t (here 1.6e3 rad).
   const double precession_error = std::abs(unwrapped - precession_rate * time);

@@ -24,14 +24,14 @@ scene:
 
 }  // namespace
 
-TEST_CASE("--version prints the version and git hash", "[cli]") {
+TEST_CASE("the version flag prints the version and git hash", "[cli]") {
   const auto r = run_fiberdem("--version");
   CHECK(r.exit_code == 0);
   CHECK(r.output.find("fiberdem ") == 0);
   CHECK(r.output.find("git ") != std::string::npos);
 }
 
-TEST_CASE("--help lists the four verbs", "[cli]") {
+TEST_CASE("the help flag lists the four verbs", "[cli]") {
   const auto r = run_fiberdem("--help");
   CHECK(r.exit_code == 0);
   for (const char* verb : {"run", "sweep", "analyze", "check"})
@@ -44,9 +44,9 @@ TEST_CASE("bad input exits with status 2 and names file, key and value", "[cli]"
     std::string text = kScene;
     text += "material:\n  poisson_ratio: 0.7\n";
     const std::string path = tmp.write("bad.yaml", text);
-    for (const char* verb : {"check", "run"}) {
-      const auto r = run_fiberdem(std::string(verb) + " '" + path + "' --out '" +
-                                  tmp.path().string() + "'");
+    for (const std::string& args : {"check '" + path + "'",
+                                   "run '" + path + "' --out '" + tmp.path().string() + "'"}) {
+      const auto r = run_fiberdem(args);
       INFO(r.output);
       CHECK(r.exit_code == 2);
       CHECK(r.output.find("bad.yaml") != std::string::npos);

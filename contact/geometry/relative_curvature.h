@@ -1,0 +1,91 @@
+// Local shape of the gap between two capsule surfaces at a contact point, for Hertz.
+//
+// Near a contact point the gap between two smooth surfaces is h = x^T K x / 2 in the
+// tangent plane, K = K_i + K_j the sum of their curvature tensors (Johnson, Contact
+// Mechanics, ch. 4). Hertz theory then gives F = (4/3) E* sqrt(R*) delta^(3/2) with
+// R* = 1/sqrt(det K) (the equivalent-sphere radius sqrt(R' R'') of the contact ellipse).
+//
+// A capsule surface has curvature 1/r across its axis everywhere, and along its axis
+// 0 on the cylinder and 1/r on an end cap. Its tensor at a point with unit normal n is
+//   K = (1/r) P - (1 - w)(1/r) p p^T,   P = I - n n^T,  p = axis - (axis.n) n,
+// with w the cap weight: 0 on the cylinder side, 1 on a cap (there p no longer matters,
+// the cap is a sphere). Evaluated with w in between, the tensor blends continuously from
+// the cylinder to the cap, which is what keeps the normal force continuous when a
+// contact slides over the seam. The four contact patterns of Kidokoro et al. are the
+// limits of det K:
+//   end-end   (w_i = w_j = 1):     R* = r_i r_j / (r_i + r_j)
+//   end-side  (w_i = 1, w_j = 0):  R* = sqrt(R' r_i), R' = r_i r_j / (r_i + r_j)
+//   side-side (w = 0, axes at theta): R* = sqrt(r_i r_j) / sin(theta)  (r/sin(theta) for equal r)
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/vec.h"
+
+namespace fiberdem {
+
+/// Half-width of the axial window over which the cap weight blends, as a fraction of the
+/// radius. A Hertz patch on these elements has a semi-axis sqrt(R* delta) of a few percent
+/// to ~10 % of r at the overlaps of a packing; r/4 spans that with some room, so that
+/// the stiffness change at the seam is spread over more than one patch width.
+inline constexpr double kCapBlendWidth = 0.25;
+
+/// Cap weight of a capsule (half_length h, radius r) at axial coordinate zeta of the
+/// contact point (measured from the centre along the axis): the fraction of the window
+/// [zeta - b, zeta + b], b = kCapBlendWidth r, that lies beyond the cylinder [-h, h].
+/// 0 well inside the cylinder, 1/2 on the seam, 1 on the cap and for a sphere (h = 0).
+inline double cap_weight(double zeta, double half_length, double radius) {
+  const double b = kCapBlendWidth * radius;
+  const double inside = std::max(0.0, std::min(zeta + b, half_length) -
+                                          std::max(zeta - b, -half_length));
+  return std::clamp(1.0 - inside / (2.0 * b), 0.0, 1.0);
+}
+
+struct RelativeCurvature {
+  double min = 0.0, max = 0.0;           ///< principal values of K, 1/m (0 <= min <= max)
+  Vec3 major_direction = Vec3::UnitX();  ///< unit, in the tangent plane, along which K = min
+};
+
+/// Any unit vector normal to the unit vector n, chosen by a fixed rule (deterministic).
+inline Vec3 any_perpendicular(const Vec3& n) {
+  const Vec3 helper = std::abs(n.x()) < 0.7 ? Vec3::UnitX() : Vec3::UnitY();
+  return n.cross(helper).normalized();
+}
+
+/// K of two capsule surfaces (radii r_i, r_j, unit axes, cap weights w) at a contact
+/// point with unit normal n. Written so that no difference of nearly equal numbers
+/// appears in det K: for near-parallel cylinders min ~ sin^2(theta)/r stays accurate.
+inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis_i,
+                                            double radius_i, double cap_weight_i,
+                                            const Vec3& axis_j, double radius_j,
+                                            double cap_weight_j) {
+  const double k_i = 1.0 / radius_i, k_j = 1.0 / radius_j, k_sum = k_i + k_j;
+  // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
+  const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
+  const double a_i = axis_i.dot(normal), a_j = axis_j.dot(normal);
+  const Vec3 p_i = axis_i - a_i * normal, p_j = axis_j - a_j * normal;
+
+  const Vec3 e1 = any_perpendicular(normal), e2 = normal.cross(e1);
+  const double pi1 = p_i.dot(e1), pi2 = p_i.dot(e2), pj1 = p_j.dot(e1), pj2 = p_j.dot(e2);
+  const double m11 = c_i * pi1 * pi1 + c_j * pj1 * pj1;
+  const double m22 = c_i * pi2 * pi2 + c_j * pj2 * pj2;
+  const double m12 = c_i * pi1 * pi2 + c_j * pj1 * pj2;
+  const double spread = std::hypot(m11 - m22, 2.0 * m12);
+
+  // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
+  // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
+  const double trace_gap = cap_weight_i * k_i + c_i * a_i * a_i + cap_weight_j * k_j +
+                           c_j * a_j * a_j;
+  const double cross_n = axis_i.cross(axis_j).dot(normal);
+  const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
+
+  RelativeCurvature k;
+  k.max = k_sum - 0.5 * (m11 + m22 - spread);  // >= k_sum/2 > 0
+  k.min = std::max(0.0, det / k.max);
+  const double psi = 0.5 * std::atan2(2.0 * m12, m11 - m22);  // largest eigenvector of M
+  k.major_direction = std::cos(psi) * e1 + std::sin(psi) * e2;
+  return k;
+}
+
+}  // namespace fiberdem

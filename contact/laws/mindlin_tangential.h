@@ -1,0 +1,94 @@
+// Tangential force: Mindlin's no-slip stiffness with a history spring and a Coulomb
+// limit. physics.md section 3.3.
+//
+//   1/G* = 2 (2 - nu_i)(1 + nu_i)/E_i + 2 (2 - nu_j)(1 + nu_j)/E_j
+//   k_t  = 8 G* a,    a = NormalForce::contact_radius (sqrt(R* delta) on the Hertz branch;
+//          on the line branch (3 pi/16) l, which makes k_t = (3 pi/2) G* l there. physics.md
+//          suggests pi G* l; that value is 4 (G*/E*) S_n, the same ratio Hertz has, but it
+//          jumps by 3/2 where F_n switches branches, and a jump of k_t at a stretched
+//          spring creates energy. Our a is continuous wherever F_n is.)
+// Each step, with xi the spring (displacement of j relative to i, PairState):
+//   1. xi <- transport_spring(xi, n)      (into the current tangent plane, same length)
+//   2. xi <- xi + v_t dt                 (v_t from relative_motion.h)
+//   3. F_t = -k_t xi                     (force on j; on i it is the opposite)
+//   4. if |F_t| > mu f_n: slip. F_t <- mu f_n F_t/|F_t| and xi <- -F_t/k_t, so that the
+//      spring holds exactly the force it transmits and a reversal starts elastic again.
+//      Otherwise stick: add the damping -2 sqrt(5/6) |beta_e| sqrt(k_t m_eff) v_t and keep
+//      the total within mu f_n (scaled back, spring unchanged, if the damping pushes it over).
+// f_n is the total (damped, clipped) normal force passed in by ContactModel; beta_e is the
+// closed-form Tsuji coefficient of the restitution (the brief's form for the tangential
+// damping; the clip calibration of TsujiDamping concerns the normal direction only).
+// The law returns the new PairState; it never mutates its inputs.
+#pragma once
+
+#include <cmath>
+
+#include "contact/contact_geometry.h"
+#include "contact/contact_material.h"
+#include "contact/laws/normal_force.h"
+#include "contact/laws/tsuji_damping.h"
+#include "contact/pair_state.h"
+#include "contact/relative_motion.h"
+#include "contact/spring_transport.h"
+
+namespace fiberdem {
+
+struct TangentialForce {
+  Vec3 force = Vec3::Zero();  ///< F_t on j, N (in the tangent plane)
+  PairState state;            ///< the spring after this step
+  double stiffness = 0.0;     ///< k_t, N/m
+  bool sliding = false;       ///< the Coulomb limit was reached
+};
+
+struct MindlinTangential {
+  struct Params {
+    double effective_shear_modulus = 0.0;  ///< G*, Pa
+    double friction = 0.0;                 ///< mu
+    double beta = 0.0;                     ///< closed-form Tsuji beta_e of the restitution (<= 0)
+
+    Params() = default;
+    explicit Params(const ContactMaterialPair& m)
+        : effective_shear_modulus(
+              1.0 / (2.0 * (2.0 - m.poisson_ratio_i) * (1.0 + m.poisson_ratio_i) /
+                         m.youngs_modulus_i +
+                     2.0 * (2.0 - m.poisson_ratio_j) * (1.0 + m.poisson_ratio_j) /
+                         m.youngs_modulus_j)),
+          friction(m.friction),
+          beta(tsuji_beta_closed_form(m.restitution)) {}
+  };
+
+  Params params;
+
+  MindlinTangential() = default;
+  explicit MindlinTangential(const Params& p) : params(p) {}
+
+  /// normal_force: the total normal force f_n >= 0 (N) that bounds friction.
+  TangentialForce force(const ContactGeometry& g, const RelativeMotion& motion,
+                        const PairState& state, const NormalForce& elastic, double normal_force,
+                        double mass_eff, double dt) const {
+    TangentialForce out;
+    const double k_t = 8.0 * params.effective_shear_modulus * elastic.contact_radius;
+    out.stiffness = k_t;
+    if (!(k_t > 0.0)) return out;  // no contact area: no spring (state reset)
+
+    const Vec3 spring =
+        transport_spring(state.spring_vector(), g.normal) + motion.tangential_velocity * dt;
+    const Vec3 elastic_force = -k_t * spring;
+    const double limit = params.friction * normal_force;
+    const double magnitude = elastic_force.norm();
+    if (magnitude > limit) {
+      out.sliding = true;
+      out.force = magnitude > 0.0 ? Vec3(elastic_force * (limit / magnitude)) : Vec3::Zero();
+      out.state = PairState::with_spring(-out.force / k_t);
+      return out;
+    }
+    out.state = PairState::with_spring(spring);
+    const double damping = -2.0 * std::sqrt(5.0 / 6.0) * params.beta * std::sqrt(k_t * mass_eff);
+    out.force = elastic_force - damping * motion.tangential_velocity;
+    const double total = out.force.norm();
+    if (total > limit) out.force *= limit / total;
+    return out;
+  }
+};
+
+}  // namespace fiberdem

@@ -1,0 +1,171 @@
+#include "core/neighbor_list.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fiberdem {
+
+namespace {
+
+inline double bound_radius(const ElementStore& s, std::size_t i) {
+  return s.half_length[i] + s.radius[i];
+}
+
+inline Vec3 axis_end(const ElementStore& s, std::size_t i, double sign) {
+  return s.position[i] + (sign * s.half_length[i]) * body_axis(s.orientation[i]);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& s) {
+  std::vector<std::uint32_t> end(s.size());
+  for (std::size_t f = 0; f < s.fiber_count(); ++f) {
+    const std::size_t last = s.first[f + 1];
+    for (std::size_t i = s.first[f]; i < last; ++i) {
+      // Consecutive elements always excluded; further ones while the straight gap between
+      // the axes (the axis lengths of the elements in between) is below r_i + r_j.
+      std::size_t j = i + 1;
+      double gap = 0.0;
+      while (j < last && (j == i + 1 || gap < s.radius[i] + s.radius[j])) {
+        gap += 2.0 * s.half_length[j];
+        ++j;
+      }
+      end[i] = static_cast<std::uint32_t>(j);
+    }
+  }
+  return end;
+}
+
+std::vector<ElementPair> all_pairs_within(const ElementStore& s, double skin) {
+  const std::vector<std::uint32_t> excl = contact_exclusion_end(s);
+  std::vector<ElementPair> out;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      if (s.fiber[i] == s.fiber[j] && j < excl[i]) continue;
+      const double reach = bound_radius(s, i) + bound_radius(s, j) + skin;
+      if ((s.position[i] - s.position[j]).squaredNorm() <= reach * reach)
+        out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+    }
+  return out;
+}
+
+void NeighborList::build(const ElementStore& s, double skin) {
+  skin_ = skin;
+  ++builds_;
+  const std::size_t n = s.size();
+  end_a_.resize(n);
+  end_b_.resize(n);
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  double max_bound = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    end_a_[i] = axis_end(s, i, -1.0);
+    end_b_[i] = axis_end(s, i, 1.0);
+    lo = lo.cwiseMin(s.position[i]);
+    hi = hi.cwiseMax(s.position[i]);
+    max_bound = std::max(max_bound, bound_radius(s, i));
+  }
+  pairs_.clear();
+  element_slot_offsets_.assign(n + 1, 0);
+  element_slots_.clear();
+  if (n == 0) return;
+
+  // Cell grid over the centres; edge >= 2 max(b) + skin, at most ~8 cells per element.
+  double edge = 2.0 * max_bound + skin;
+  const Vec3 span = (hi - lo).cwiseMax(Vec3::Constant(edge));
+  const double max_cells = std::max<double>(27.0, 8.0 * static_cast<double>(n));
+  while ((span / edge).array().ceil().prod() > max_cells) edge *= 1.26;
+  std::array<long, 3> dims{};
+  for (int d = 0; d < 3; ++d) dims[d] = std::max(1L, static_cast<long>(std::ceil(span[d] / edge)));
+  const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+  auto cell_coord = [&](const Vec3& x, int d) {
+    return std::clamp(static_cast<long>((x[d] - lo[d]) / edge), 0L, dims[d] - 1);
+  };
+
+  // Counting sort of elements into cells (element order inside a cell is ascending).
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = s.position[i];
+    cell_of_[i] = static_cast<std::uint32_t>(
+        (cell_coord(x, 2) * dims[1] + cell_coord(x, 1)) * dims[0] + cell_coord(x, 0));
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_elements_.resize(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_elements_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  const std::vector<std::uint32_t> excl = contact_exclusion_end(s);
+  const int threads = omp_get_max_threads();
+  thread_pairs_.resize(static_cast<std::size_t>(threads));
+  // Each thread takes a contiguous block of elements i (static schedule), so concatenating
+  // the thread buffers in thread order gives pairs sorted by i on any thread count.
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<ElementPair>& mine = thread_pairs_[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+    std::vector<std::uint32_t> found;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const Vec3& xi = s.position[i];
+      const long cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
+      found.clear();
+      for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
+        for (long y = std::max(0L, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
+          for (long x = std::max(0L, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
+            const std::size_t c = static_cast<std::size_t>((z * dims[1] + y) * dims[0] + x);
+            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+              const std::uint32_t j = cell_elements_[k];
+              if (j <= i) continue;
+              if (s.fiber[i] == s.fiber[j] && j < excl[i]) continue;
+              const double reach = bound_radius(s, i) + bound_radius(s, j) + skin;
+              if ((s.position[j] - xi).squaredNorm() <= reach * reach) found.push_back(j);
+            }
+          }
+      std::sort(found.begin(), found.end());
+      for (std::uint32_t j : found) mine.push_back({static_cast<std::uint32_t>(i), j});
+    }
+  }
+  for (const auto& part : thread_pairs_) pairs_.insert(pairs_.end(), part.begin(), part.end());
+
+  // Per-element slot lists (CSR). Slots are visited in ascending order, so each element's
+  // list is ascending too.
+  for (const ElementPair& p : pairs_) {
+    ++element_slot_offsets_[p.i + 1];
+    ++element_slot_offsets_[p.j + 1];
+  }
+  for (std::size_t e = 0; e < n; ++e) element_slot_offsets_[e + 1] += element_slot_offsets_[e];
+  element_slots_.resize(element_slot_offsets_[n]);
+  std::vector<std::size_t> fill(element_slot_offsets_.begin(), element_slot_offsets_.end() - 1);
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    element_slots_[fill[pairs_[k].i]++] = static_cast<std::uint32_t>(k);
+    element_slots_[fill[pairs_[k].j]++] = static_cast<std::uint32_t>(k);
+  }
+}
+
+bool NeighborList::needs_rebuild(const ElementStore& s) const {
+  if (builds_ == 0 || s.size() != end_a_.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if ((axis_end(s, i, -1.0) - end_a_[i]).squaredNorm() > limit2 ||
+        (axis_end(s, i, 1.0) - end_b_[i]).squaredNorm() > limit2)
+      moved = true;
+  }
+  return moved;
+}
+
+bool NeighborList::update(const ElementStore& s, double skin) {
+  if (!needs_rebuild(s) && skin == skin_) return false;
+  build(s, skin);
+  return true;
+}
+
+}  // namespace fiberdem

@@ -1,0 +1,65 @@
+// Broad phase: a cell list feeding a Verlet (neighbor) list of candidate element pairs.
+//
+// Each element is bounded by the sphere of radius b = Lc/2 + r about its centre; a pair is a
+// candidate when |x_i - x_j| <= b_i + b_j + skin. The list stays valid until some element
+// has moved one of its axis ends by more than skin/2 since the build (the distance between
+// two rigid segments changes by at most the largest end displacement, so no pair can come
+// into contact unseen before that). Cells have edge >= 2 max(b) + skin, so candidates are in
+// the 27 surrounding cells.
+//
+// The list is a half list (i < j), sorted by i then j, built in a deterministic order on
+// any number of threads. Pairs of one fiber that physics excludes are never listed:
+// consecutive elements (they share a joint) and every pair whose axes are closer than
+// r_i + r_j in the straight rest state (the elements between them are shorter in total).
+// For each element the list also keeps the pair slots it belongs to (CSR, ascending), so
+// per-pair results can be summed per element in a fixed order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/element_store.h"
+
+namespace fiberdem {
+
+struct ElementPair {
+  std::uint32_t i, j;  ///< element indices, i < j
+};
+
+class NeighborList {
+ public:
+  /// Rebuilds the list from the current positions.
+  void build(const ElementStore& store, double skin);
+  /// True when some element moved an axis end more than skin/2 since the last build,
+  /// or the store changed size.
+  bool needs_rebuild(const ElementStore& store) const;
+  /// Rebuilds when needed; returns true if it rebuilt.
+  bool update(const ElementStore& store, double skin);
+
+  const std::vector<ElementPair>& pairs() const { return pairs_; }
+  /// Pair slots of element e: slots()[slot_begin(e) .. slot_begin(e+1)), ascending.
+  std::size_t slot_begin(std::size_t e) const { return element_slot_offsets_[e]; }
+  const std::vector<std::uint32_t>& slots() const { return element_slots_; }
+  std::uint64_t builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+ private:
+  std::vector<ElementPair> pairs_;
+  std::vector<std::size_t> element_slot_offsets_;
+  std::vector<std::uint32_t> element_slots_;
+  std::vector<Vec3> end_a_, end_b_;  ///< axis ends at the last build
+  double skin_ = 0.0;
+  std::uint64_t builds_ = 0;
+  // Scratch reused across builds (no allocation once sizes settle).
+  std::vector<std::uint32_t> cell_of_, cell_start_, cell_elements_;
+  std::vector<std::vector<ElementPair>> thread_pairs_;
+};
+
+/// For element i, the first element index after i (in its fiber) that it may contact;
+/// pairs (i, j) of one fiber with j below it are excluded. Size = store.size().
+std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& store);
+
+/// Reference broad phase: every non-excluded pair within b_i + b_j + skin, by brute force.
+std::vector<ElementPair> all_pairs_within(const ElementStore& store, double skin);
+
+}  // namespace fiberdem
