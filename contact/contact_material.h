@@ -26,7 +26,7 @@ inline ContactMaterialPair same_material(double youngs_modulus, double poisson_r
 inline ContactMaterialPair against_rigid_wall(double youngs_modulus, double poisson_ratio,
                                               double restitution, double friction) {
   return {youngs_modulus, poisson_ratio, std::numeric_limits<double>::infinity(), 0.0,
-          restitution, friction};
+          restitution,    friction};
 }
 
 }  // namespace fiberdem

@@ -37,8 +37,8 @@ inline constexpr double kCapBlendWidth = 0.25;
 /// 0 well inside the cylinder, 1/2 on the seam, 1 on the cap and for a sphere (h = 0).
 inline double cap_weight(double zeta, double half_length, double radius) {
   const double b = kCapBlendWidth * radius;
-  const double inside = std::max(0.0, std::min(zeta + b, half_length) -
-                                          std::max(zeta - b, -half_length));
+  const double inside =
+      std::max(0.0, std::min(zeta + b, half_length) - std::max(zeta - b, -half_length));
   return std::clamp(1.0 - inside / (2.0 * b), 0.0, 1.0);
 }
 
@@ -56,10 +56,9 @@ inline Vec3 any_perpendicular(const Vec3& n) {
 /// K of two capsule surfaces (radii r_i, r_j, unit axes, cap weights w) at a contact
 /// point with unit normal n. Written so that no difference of nearly equal numbers
 /// appears in det K: for near-parallel cylinders min ~ sin^2(theta)/r stays accurate.
-inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis_i,
-                                            double radius_i, double cap_weight_i,
-                                            const Vec3& axis_j, double radius_j,
-                                            double cap_weight_j) {
+inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis_i, double radius_i,
+                                            double cap_weight_i, const Vec3& axis_j,
+                                            double radius_j, double cap_weight_j) {
   const double k_i = 1.0 / radius_i, k_j = 1.0 / radius_j, k_sum = k_i + k_j;
   // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
   const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
@@ -75,8 +74,8 @@ inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis
 
   // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
   // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
-  const double trace_gap = cap_weight_i * k_i + c_i * a_i * a_i + cap_weight_j * k_j +
-                           c_j * a_j * a_j;
+  const double trace_gap =
+      cap_weight_i * k_i + c_i * a_i * a_i + cap_weight_j * k_j + c_j * a_j * a_j;
   const double cross_n = axis_i.cross(axis_j).dot(normal);
   const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
 

@@ -18,14 +18,14 @@
 namespace fiberdem {
 
 struct Plane {
-  Vec3 point = Vec3::Zero();         ///< any point of the plane, m
-  Vec3 normal = Vec3::UnitZ();       ///< unit, pointing into the domain
+  Vec3 point = Vec3::Zero();    ///< any point of the plane, m
+  Vec3 normal = Vec3::UnitZ();  ///< unit, pointing into the domain
 };
 
 struct PlaneContacts {
-  int count = 0;                        ///< 0, 1 or 2 touching ends
+  int count = 0;                             ///< 0, 1 or 2 touching ends
   std::array<ContactGeometry, 2> contact{};  ///< the first count entries are valid
-  std::array<int, 2> end{0, 0};         ///< end index (0 or 1) of each contact
+  std::array<int, 2> end{0, 0};              ///< end index (0 or 1) of each contact
 };
 
 /// Touching end contacts of capsule c (body i) against plane (body j), in end order.

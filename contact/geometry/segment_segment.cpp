@@ -83,8 +83,7 @@ struct ChordFunction {
     g = a.radius + b.radius;
     slope = 0.0;
     for (const Capsule* c : {&a, &b}) {
-      const double u =
-          std::clamp((x - c->centre).dot(c->axis), -c->half_length, c->half_length);
+      const double u = std::clamp((x - c->centre).dot(c->axis), -c->half_length, c->half_length);
       const Vec3 away = x - (c->centre + u * c->axis);
       const double d = away.norm();
       g -= d;
@@ -167,8 +166,9 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
   if (g.touching) {
     // The chord through x0 along the weakest relative curvature (cap weights taken at x0).
     const RelativeCurvature k0 = relative_curvature(
-        g.normal, a.axis, a.radius, cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius),
-        b.axis, b.radius, cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius));
+        g.normal, a.axis, a.radius,
+        cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius), b.axis, b.radius,
+        cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius));
     const ChordFunction chord{a, b, x0, k0.major_direction};
     // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
     const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,

@@ -45,10 +45,9 @@ struct KidokoroNormal {
 
     Params() = default;
     explicit Params(const ContactMaterialPair& m)
-        : effective_modulus(1.0 / ((1.0 - m.poisson_ratio_i * m.poisson_ratio_i) /
-                                       m.youngs_modulus_i +
-                                   (1.0 - m.poisson_ratio_j * m.poisson_ratio_j) /
-                                       m.youngs_modulus_j)) {}
+        : effective_modulus(1.0 /
+                            ((1.0 - m.poisson_ratio_i * m.poisson_ratio_i) / m.youngs_modulus_i +
+                             (1.0 - m.poisson_ratio_j * m.poisson_ratio_j) / m.youngs_modulus_j)) {}
   };
 
   Params params;

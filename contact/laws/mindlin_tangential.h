@@ -49,10 +49,9 @@ struct MindlinTangential {
     Params() = default;
     explicit Params(const ContactMaterialPair& m)
         : effective_shear_modulus(
-              1.0 / (2.0 * (2.0 - m.poisson_ratio_i) * (1.0 + m.poisson_ratio_i) /
-                         m.youngs_modulus_i +
-                     2.0 * (2.0 - m.poisson_ratio_j) * (1.0 + m.poisson_ratio_j) /
-                         m.youngs_modulus_j)),
+              1.0 /
+              (2.0 * (2.0 - m.poisson_ratio_i) * (1.0 + m.poisson_ratio_i) / m.youngs_modulus_i +
+               2.0 * (2.0 - m.poisson_ratio_j) * (1.0 + m.poisson_ratio_j) / m.youngs_modulus_j)),
           friction(m.friction),
           beta(tsuji_beta_closed_form(m.restitution)) {}
   };

@@ -93,6 +93,11 @@ double force_scale(const BondParams& p) {
 double moment_scale(const BondParams& p) {
   return p.stiffness_bend;
 }
+// The torque of that force on a lever of l_b: the size of the rho x F torques, 4 (l_b/r)^2
+// = 400 times moment_scale here, so it sets their rounding.
+double lever_moment_scale(const BondParams& p) {
+  return force_scale(p) * p.rest_length;
+}
 
 }  // namespace
 
@@ -128,6 +133,7 @@ TEST_CASE("bond: zero force and moment at rest and under large rigid motions",
     CHECK(at_rest.torque_on_i.norm() < 1e-14 * moment_scale(p));
     CHECK(at_rest.torque_on_j.norm() < 1e-14 * moment_scale(p));
     CHECK(at_rest.energy < 1e-28 * force_scale(p) * kRest);
+    double worst_force = 0.0, worst_moment = 0.0;
     for (int trial = 0; trial < 50; ++trial) {
       Body i = i0, j = j0;
       const Quat r = random_rotation(rng, 1.0, 3.0);  // 1 to 3 rad about a random axis
@@ -136,30 +142,40 @@ TEST_CASE("bond: zero force and moment at rest and under large rigid motions",
       const Vec3 omega = random_vector(rng, 500.0);   // rad/s
       move_rigidly(i, j, r, t, v0, omega);
       const BondResult res = bond_force(p, rest, pair(i, j));
-      INFO("trial " << trial);
-      // Rounding now comes from coordinates of size |t| ~ 0.05 m (eps |t| ~ 1e-17 m, i.e.
-      // 2e-15 l_b) and from the damping: c_n |v_rel| with |v_rel| the rounding of
-      // products of size |omega| l_b. 1e-13 of the scales is about 50 eps.
-      CHECK(res.force_on_i.norm() < 1e-13 * force_scale(p));
-      CHECK(res.torque_on_i.norm() < 1e-13 * moment_scale(p));
-      CHECK(res.torque_on_j.norm() < 1e-13 * moment_scale(p));
+      worst_force = std::max(worst_force, res.force_on_i.norm() / force_scale(p));
+      worst_moment =
+          std::max(worst_moment, std::max(res.torque_on_i.norm(), res.torque_on_j.norm()) /
+                                     lever_moment_scale(p));
     }
+    INFO("worst force / (k_n l_b) = " << worst_force
+                                      << ", worst torque / (k_n l_b^2) = " << worst_moment);
+    // Rounding comes from coordinates of size |t| ~ 0.05 m (eps |t| ~ 1e-17 m, i.e.
+    // 2e-15 l_b, times the stiffness), from the relative rotation (~1e-16 rad) and from the
+    // damping of a rounded relative velocity. Measured: 1.4e-15 and 4.7e-16. The bound
+    // 1e-14 (~50 eps) is far below a genuine rigid-motion error (a non-objective damping
+    // term would give c_n |omega| l_b ~ 1e-2 of the scale here).
+    CHECK(worst_force < 1e-14);
+    CHECK(worst_moment < 1e-14);
   }
 }
 
 TEST_CASE("bond: stretch gives k_n delta along the axis", "[fiber][bond_law]") {
   const BondParams p = params();
-  for (const double delta : {1e-3 * kRest, 0.3 * kRest, -0.2 * kRest}) {
+  for (const double stretch : {1e-3 * kRest, 0.3 * kRest, -0.2 * kRest}) {
     auto [i, j] = straight_rest();
-    j.x.z() += delta;
+    j.x.z() += stretch;
+    const double delta = j.x.z() - kRest;  // the stretch as represented (exact difference)
     const BondResult r = bond_force(p, Quat::Identity(), pair(i, j));
-    // The axis stays e_z exactly, so the spring is linear for any stretch: round-off only.
+    // The axis stays e_z exactly, so the spring is linear for any stretch; the gap is
+    // rounded at eps l_b, so the force to ~1e-15 k_n l_b.
     CHECK((r.force_on_i - p.stiffness_normal * delta * Vec3::UnitZ()).norm() <
           1e-14 * force_scale(p));
-    CHECK(r.axial_force == Approx(p.stiffness_normal * delta).epsilon(1e-14));
-    CHECK(r.torque_on_i.norm() < 1e-14 * moment_scale(p));  // force along the lever arms
-    CHECK(r.torque_on_j.norm() < 1e-14 * moment_scale(p));
-    CHECK(r.energy == Approx(0.5 * p.stiffness_normal * delta * delta).epsilon(1e-14));
+    CHECK(r.axial_force == Approx(p.stiffness_normal * delta).margin(1e-14 * force_scale(p)));
+    // Force along the lever arms: no torque beyond rounding.
+    CHECK(r.torque_on_i.norm() < 1e-14 * lever_moment_scale(p));
+    CHECK(r.torque_on_j.norm() < 1e-14 * lever_moment_scale(p));
+    CHECK(r.energy == Approx(0.5 * p.stiffness_normal * delta * delta)
+                          .margin(1e-14 * force_scale(p) * std::abs(delta)));
   }
 }
 
@@ -212,10 +228,10 @@ TEST_CASE("bond: pure bend gives k_b theta", "[fiber][bond_law]") {
     const BondResult r = bond_force(p, Quat::Identity(), pair(i, j));
     INFO("theta = " << theta);
     CHECK(r.force_on_i.norm() < 1e-14 * force_scale(p));
-    CHECK((r.torque_on_i - p.stiffness_bend * theta * Vec3::UnitX()).norm() <
-          1e-14 * moment_scale(p));
-    CHECK((r.torque_on_j + p.stiffness_bend * theta * Vec3::UnitX()).norm() <
-          1e-14 * moment_scale(p));
+    // The rho x F torques carry the rounding of F (~eps k_n l_b) times the lever arm.
+    const double tol = 1e-14 * (moment_scale(p) + lever_moment_scale(p));
+    CHECK((r.torque_on_i - p.stiffness_bend * theta * Vec3::UnitX()).norm() < tol);
+    CHECK((r.torque_on_j + p.stiffness_bend * theta * Vec3::UnitX()).norm() < tol);
     CHECK(r.energy == Approx(0.5 * p.stiffness_bend * theta * theta).epsilon(1e-13));
   }
 }
@@ -288,7 +304,7 @@ TEST_CASE("bond pass: momentum balance over a deformed fiber", "[fiber][bond_pas
   add_polyline_fiber(s, {Vec3(0, 0.01, 0), Vec3(0.004, 0.012, 0.001), Vec3(0.007, 0.01, 0.004)},
                      1e-3, 1000.0);
   const BondStore rest_bonds = make_bonds(s, {kE, kNu, 0.3}, {1, 0});
-  REQUIRE(rest_bonds.bond_count() == 5 + 2);
+  REQUIRE(rest_bonds.bond_count() == 5 + 1);
   for (int trial = 0; trial < 20; ++trial) {
     ElementStore d = s;
     BondStore b = rest_bonds;

@@ -1,0 +1,90 @@
+// Same config and seed give bit-identical result files on 1 and 2 threads: every dataset
+// of the result is compared bit for bit (run through the real binary, as users run it).
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "io/h5_file.h"
+#include "tests/test_support.h"
+
+using namespace fiberdem;
+using fiberdem::test::run_fiberdem;
+using fiberdem::test::TempDir;
+
+namespace {
+
+// 24 bent, twisted, loaded fibers of 12 elements: enough elements that every parallel
+// loop is split between the threads.
+std::string scene_text() {
+  std::string s = R"(experiment: scene
+name: threads
+duration: 0.01
+gravity: [0, 0, -9.81]
+global_damping: 0.5
+material: {bond_damping: 0.2}
+output: {sample_time: 1.0e-3}
+scene:
+  fibers:
+)";
+  for (int k = 0; k < 24; ++k) {
+    const double y = 0.01 * k;
+    s += fmt::format(
+        "    - {{start: [0, {0}, 0], end: [0.06, {0}, {1}], diameter: 2.4e-3, elements: 12,\n"
+        "       velocity: [0.01, 0, {2}], angular_velocity: [{3}, 0.5, 0], fixed: [{4}],\n"
+        "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
+        "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]}}\n",
+        y, 0.001 * (k % 5), -0.02 * (k % 3), 2.0 * (k % 4), k % 12);
+  }
+  return s;
+}
+
+void compare_group(const h5::File& a, const h5::File& b, const std::string& group, int& compared) {
+  const auto names = a.list(group);
+  REQUIRE(names == b.list(group));
+  for (const std::string& name : names) {
+    const std::string path = group + "/" + name;
+    INFO(path);
+    h5::Dims da, db;
+    std::vector<double> x, y;
+    try {
+      x = a.read_doubles(path, &da);
+      y = b.read_doubles(path, &db);
+    } catch (const h5::H5Error&) {
+      const auto ix = a.read_ints(path, &da), iy = b.read_ints(path, &db);
+      CHECK(ix == iy);
+      CHECK(da == db);
+      ++compared;
+      continue;
+    }
+    REQUIRE(da == db);
+    REQUIRE(x.size() == y.size());
+    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+    ++compared;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("result files are bit-identical on 1 and 2 threads", "[drivers][determinism]") {
+  TempDir tmp;
+  const std::string config = tmp.write("threads.yaml", scene_text());
+  for (int threads : {1, 2}) {
+    const auto r = run_fiberdem(fmt::format("run '{}' --quiet --threads {} --out '{}/t{}'", config,
+                                            threads, tmp.path().string(), threads));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+  }
+  const h5::File one = h5::File::open_read((tmp.path() / "t1/threads.h5").string());
+  const h5::File two = h5::File::open_read((tmp.path() / "t2/threads.h5").string());
+  CHECK(one.read_int_attribute("/provenance", "threads") == 1);
+  CHECK(two.read_int_attribute("/provenance", "threads") == 2);
+  int compared = 0;
+  for (const char* group : {"/timeseries", "/final", "/fibers", "/elements"})
+    compare_group(one, two, group, compared);
+  CHECK(compared >= 10);
+  // The run really moved: the last positions differ from the first.
+  const auto x = one.read_doubles("/timeseries/positions");
+  const std::size_t row = 24 * 12 * 3;
+  CHECK(std::memcmp(x.data(), x.data() + x.size() - row, row * sizeof(double)) != 0);
+}
