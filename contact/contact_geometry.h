@@ -28,7 +28,7 @@ struct ContactGeometry {
   bool touching = false;        ///< overlap > 0
   Vec3 normal = Vec3::UnitZ();  ///< unit, from i towards j
   double overlap = 0.0;         ///< delta, m; > 0 when touching, minus the gap otherwise
-  Vec3 point = Vec3::Zero();    ///< contact point x_c, m (see docs: centre of the contact line)
+  Vec3 point = Vec3::Zero();    ///< contact point x_c, m (the centre of the line load, below)
   Vec3 lever_i = Vec3::Zero();  ///< point - centre of i, m
   Vec3 lever_j = Vec3::Zero();  ///< point - centre of j (walls: point - wall point), m
 
@@ -41,11 +41,16 @@ struct ContactGeometry {
   /// |sin| of the angle between the two axes (0 = parallel; 0 for walls).
   double crossing_sine = 0.0;
 
-  /// l, m: length of the chord through the contact point, along the direction of weakest
-  /// relative curvature, over which the two capsules interpenetrate (sum of the depths
-  /// of the point inside each capsule > 0). For parallel cylinders it is the overlap of
-  /// the two axes plus what the end caps add; it is what the line-contact branch uses.
+  /// The chord through the contact region: the line through x0 = P + (r_i - delta/2) n
+  /// along the direction of weakest relative curvature, and on it the interval where the
+  /// two capsules interpenetrate (depth of the point in i plus depth in j > 0).
+  /// line_length is its length l (m): for parallel cylinders the overlap of the axes plus
+  /// what the end caps add, for crossing ones the length of the Hertz interpenetration
+  /// ellipse. line_depth_integral (m^2) is the integral of the depth along it: l delta for
+  /// a uniform depth, less where the depth varies. The line-contact branch of the normal
+  /// law uses both; the contact point is the depth-weighted centre of the chord.
   double line_length = 0.0;
+  double line_depth_integral = 0.0;
 
   /// How much of the contact patch lies on an end cap of i (resp. j): 0 = cylinder side,
   /// 1 = end cap (always 1 for a sphere); blended over an axial window of +-radius/4

@@ -107,6 +107,12 @@ TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s
 
 }  // namespace
 
+double default_neighbor_skin(const ElementStore& s) {
+  double r_min = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) r_min = i == 0 ? s.radius[i] : std::min(r_min, s.radius[i]);
+  return 0.5 * r_min;
+}
+
 std::uint64_t steps_for(double duration, double dt) {
   if (!(duration > 0.0)) return 0;
   // Round to the nearest whole step, but never round a positive duration down to zero.
@@ -117,13 +123,18 @@ Simulation::Simulation(const ExperimentConfig& config) : config_(config) {
   if (config_.experiment != ExperimentKind::scene)
     throw ConfigError(config_.source_file, "experiment", "triaxial",
                       "the triaxial experiment is not available in this version; use 'scene'");
-  if (!config_.scene.walls.empty())
-    throw ConfigError(config_.source_file, "scene.walls", "",
-                      "walls need the contact model, which is not available in this version");
   const std::vector<std::uint8_t> rest_straight = build_scene_fibers(config_, elements_);
   const BondMaterial bond_material{config_.material.youngs_modulus, config_.material.poisson_ratio,
                                    config_.material.bond_damping};
   bonds_ = make_bonds(elements_, bond_material, rest_straight);
+  for (const SceneWall& w : config_.scene.walls) walls_.push_back(Wall{{w.point, w.normal}, w.velocity});
+  const MaterialConfig& m = config_.material;
+  element_model_ = FiberContactModel(
+      same_material(m.youngs_modulus, m.poisson_ratio, m.restitution, config_.contact.friction));
+  wall_model_ = FiberContactModel(against_rigid_wall(m.youngs_modulus, m.poisson_ratio,
+                                                     m.restitution, config_.contact.wall_friction));
+  skin_ = default_neighbor_skin(elements_);
+  wall_contacts_.reset(elements_.size(), walls_.size());
   time_step_ = select_time_step(config_, elements_, bonds_);
   compute_forces();
 }
@@ -132,12 +143,16 @@ void Simulation::compute_forces() {
   elements_.clear_forces();
   add_body_forces(elements_, config_.gravity, config_.global_damping);
   compute_bonds(elements_, bonds_);
+  if (neighbors_.update(elements_, skin_)) contacts_.on_rebuild(elements_, neighbors_);
+  contacts_.compute(elements_, neighbors_, element_model_, time_step_.time_step);
+  wall_contacts_.compute(elements_, walls_, wall_model_, time_step_.time_step);
 }
 
 void Simulation::step() {
   const double dt = time_step_.time_step;
   kick(elements_, 0.5 * dt);
   drift(elements_, dt);
+  move_walls(walls_, dt);
   compute_forces();
   kick(elements_, 0.5 * dt);
   ++steps_;

@@ -1,6 +1,7 @@
-// A running simulation: the element store, the bonds and (later) contacts and walls,
-// built from an ExperimentConfig, advanced by the step loop of physics.md section 4:
-//   kick(dt/2) -> drift(dt) -> forces (body loads, bonds, contacts, walls) -> kick(dt/2)
+// A running simulation: the element store, the bonds, the contacts and the walls, built
+// from an ExperimentConfig and advanced by the step loop of physics.md section 4:
+//   kick(dt/2) -> drift(dt), walls move -> neighbor list (rebuilt when needed)
+//   -> forces (body loads, bonds, element contacts, wall contacts) -> kick(dt/2)
 // Element indexing: the fibers of a scene in the order they are listed; element e of
 // scene fiber k is store index elements().first[k] + e.
 #pragma once
@@ -8,7 +9,12 @@
 #include <cstdint>
 #include <memory>
 
+#include "boundary/wall.h"
+#include "boundary/wall_contacts.h"
+#include "contact/contact_model.h"
+#include "contact/contact_pass.h"
 #include "core/element_store.h"
+#include "core/neighbor_list.h"
 #include "core/time_step.h"
 #include "fiber/bond_store.h"
 #include "io/config.h"
@@ -37,6 +43,13 @@ class Simulation {
   BondStore& bonds() { return bonds_; }
   const BondStore& bonds() const { return bonds_; }
   const ExperimentConfig& config() const { return config_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const ContactPass& contacts() const { return contacts_; }
+  const WallContacts& wall_contacts() const { return wall_contacts_; }
+  /// Verlet skin of the neighbor list, m.
+  double neighbor_skin() const { return skin_; }
 
   /// Kinetic energy now, J.
   double kinetic_energy() const;
@@ -52,10 +65,19 @@ class Simulation {
   ExperimentConfig config_;
   ElementStore elements_;
   BondStore bonds_;
+  std::vector<Wall> walls_;
+  NeighborList neighbors_;
+  ContactPass contacts_;
+  WallContacts wall_contacts_;
+  FiberContactModel element_model_, wall_model_;
+  double skin_ = 0.0;
   TimeStepChoice time_step_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
 };
+
+/// Verlet skin used by default: half the smallest element radius, m.
+double default_neighbor_skin(const ElementStore& store);
 
 /// Steps needed to cover `duration` with time step dt (at least 1 for duration > 0).
 std::uint64_t steps_for(double duration, double dt);

@@ -130,6 +130,11 @@ void apply_override(YAML::Node& root, const std::string& dotted_key, const std::
         current[step.name] = value;
         break;
       }
+      if (!exists && (steps[i + 1].bracketed || is_index(steps[i + 1].name)))
+        throw ConfigError(file_label, typed, value_yaml,
+                          "is not in the file, and --set does not create sequence elements: "
+                          "set the whole sequence (" +
+                              typed + "=[...])");
       if (!exists) current[step.name] = YAML::Node(YAML::NodeType::Map);
       next.reset(current[step.name]);
       pattern += (pattern.empty() ? "" : ".") + step.name;

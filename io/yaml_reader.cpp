@@ -114,8 +114,10 @@ std::string closest_word(const std::string& word, const std::vector<std::string>
   for (const auto& option : options) {
     const std::string o = lower(option);
     std::size_t d = edit_distance(w, o);
-    // A prefix of a longer key ("elements" for "elements_per_fiber") is a likely slip too.
-    if (w.size() >= 4 && (o.starts_with(w) || w.starts_with(o))) d = std::min<std::size_t>(d, 1);
+    // Part of a longer key ("elements" for "elements_per_fiber", "step" for "time_step")
+    // is a likely slip too.
+    if (w.size() >= 4 && (o.find(w) != std::string::npos || w.find(o) != std::string::npos))
+      d = std::min<std::size_t>(d, 1);
     if (d < best_distance) best_distance = d, best = option;
   }
   // Allow about one typo per four letters: close enough to be meant, far enough that a
@@ -279,10 +281,12 @@ double YamlReader::number(const Interval& range) const {
 }
 
 long long YamlReader::integer(long long min, long long max) const {
+  // Bounds at the int limit or beyond are storage limits, not rules anyone needs to read.
+  const bool bounded = max < std::numeric_limits<int>::max();
   const std::string range_rule =
-      max == std::numeric_limits<long long>::max()
-          ? "must be an integer >= " + std::to_string(min)
-          : "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+      bounded ? "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]"
+              : "must be an integer >= " + std::to_string(min);
+  const std::string too_large = "must be an integer <= " + std::to_string(max);
   expect_scalar("an integer");
   if (is_quoted(node_)) fail("must be an integer, not a quoted string");
   const std::string& s = node_.Scalar();
@@ -291,13 +295,14 @@ long long YamlReader::integer(long long min, long long max) const {
   if (first != last && *first == '+') ++first;
   long long value = 0;
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range) fail(range_rule);
+  if (ec == std::errc::result_out_of_range) fail(*first == '-' ? range_rule : too_large);
   if (ec != std::errc() || ptr != last || first == last) {
     double x;
     if (parse_double(s, x)) fail("must be an integer (a whole number written without a point)");
     fail("must be an integer, not " + kind_of(node_));
   }
-  if (value < min || value > max) fail(range_rule);
+  if (value < min) fail(range_rule);
+  if (value > max) fail(bounded ? range_rule : too_large);
   return value;
 }
 

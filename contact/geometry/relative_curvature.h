@@ -37,6 +37,7 @@ inline constexpr double kCapBlendWidth = 0.25;
 /// 0 well inside the cylinder, 1/2 on the seam, 1 on the cap and for a sphere (h = 0).
 inline double cap_weight(double zeta, double half_length, double radius) {
   const double b = kCapBlendWidth * radius;
+  if (zeta - b >= -half_length && zeta + b <= half_length) return 0.0;  // exactly, not ~1e-16
   const double inside =
       std::max(0.0, std::min(zeta + b, half_length) - std::max(zeta - b, -half_length));
   return std::clamp(1.0 - inside / (2.0 * b), 0.0, 1.0);

@@ -33,10 +33,12 @@ PlaneContacts segment_plane(const Capsule& c, const Plane& plane) {
     g.cap_weight_j = 1.0;
     g.curvature_min = g.curvature_max = 1.0 / c.radius;
     // Chord of the sphere cut by the plane, 2 sqrt(delta (2r - delta)), kept growing as
-    // 2 sqrt(delta r) once the end centre is past the plane (delta > r). With it the line
-    // force (pi/4) E* l delta is at least 1.18 times the Hertz force at every overlap, so
-    // the normal law stays on its Hertz branch (R* = r) as physics.md prescribes.
+    // 2 sqrt(delta r) once the end centre is past the plane (delta > r), and chord x delta
+    // as the depth integral (an upper bound of the true one). With them the line force
+    // (pi/4) E* l delta is at least 1.18 times the Hertz force at every overlap, so the
+    // normal law stays on its Hertz branch (R* = r) as physics.md prescribes.
     g.line_length = 2.0 * std::sqrt(overlap * std::max(2.0 * c.radius - overlap, c.radius));
+    g.line_depth_integral = g.line_length * overlap;
   }
   return out;
 }

@@ -3,7 +3,9 @@
 #include "contact/geometry/segment_segment.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "contact/geometry/relative_curvature.h"
 
@@ -17,6 +19,10 @@ constexpr double kParallelSin2 = 1e-24;
 // |Q - P| below this fraction of r_i + r_j: the axes meet and (Q - P) has no direction
 // worth trusting (its round-off is ~1e-16 of the coordinates).
 constexpr double kMeetingFraction = 1e-9;
+
+// Nodes and weights of 4-point Gauss-Legendre on [-1, 1] (exact to degree 7).
+constexpr double kGaussNodes[2] = {0.3399810435848563, 0.8611363115940526};
+constexpr double kGaussWeights[2] = {0.6521451548625461, 0.3478548451374538};
 
 struct AxisPoints {
   double u = 0.0, w = 0.0;  // metres along each axis from its centre
@@ -91,6 +97,51 @@ struct ChordFunction {
     }
   }
 
+  double depth(double lambda) const {
+    double g, slope;
+    evaluate(lambda, g, slope);
+    return std::max(0.0, g);
+  }
+
+  // Integral of g over [-backward, forward] and its first moment, by 4-point
+  // Gauss-Legendre on each piece between the points where a foot on an axis reaches a
+  // segment end (g is analytic inside a piece: sums of square roots of quadratics whose
+  // curvature scale, ~r, is much longer than the chord across the axes).
+  void integrate(double backward, double forward, double& integral, double& moment) const {
+    std::array<double, 6> cuts{};
+    int count = 0;
+    cuts[count++] = -backward;
+    for (const Capsule* c : {&a, &b}) {
+      const double along = m.dot(c->axis);
+      if (std::abs(along) < 1e-12) continue;  // the chord crosses this axis: one foot only
+      const double start = (x0 - c->centre).dot(c->axis);
+      for (const double end : {-c->half_length, c->half_length}) {
+        const double cut = (end - start) / along;
+        if (cut > -backward && cut < forward) cuts[count++] = cut;
+      }
+    }
+    cuts[count++] = forward;
+    for (int i = 1; i < count; ++i) {  // insertion sort of at most 6 values
+      for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j)
+        std::swap(cuts[j], cuts[j - 1]);
+    }
+    integral = 0.0;
+    moment = 0.0;
+    for (int piece = 0; piece + 1 < count; ++piece) {
+      const double mid = 0.5 * (cuts[piece] + cuts[piece + 1]);
+      const double half = 0.5 * (cuts[piece + 1] - cuts[piece]);
+      if (!(half > 0.0)) continue;
+      for (int k = 0; k < 2; ++k) {
+        for (const double side : {-1.0, 1.0}) {
+          const double lambda = mid + side * half * kGaussNodes[k];
+          const double g = depth(lambda);
+          integral += half * kGaussWeights[k] * g;
+          moment += half * kGaussWeights[k] * g * lambda;
+        }
+      }
+    }
+  }
+
   // lambda > 0 with g(direction * lambda) = 0, by Newton's method kept inside a bracket.
   // Started outside the interval (g < 0), Newton on a concave function approaches the
   // root monotonically from outside; bisection covers the flat parts (parallel overlap).
@@ -101,13 +152,14 @@ struct ChordFunction {
       double g, slope;
       evaluate(direction * lambda, g, slope);
       slope *= direction;
+      if (g == 0.0) break;
       if (g > 0.0) {
         inside_bound = lambda;
       } else {
         outside_bound = lambda;
       }
       double next = slope < 0.0 ? lambda - g / slope : -1.0;
-      if (!(next > inside_bound && next < outside_bound)) {
+      if (!(next >= inside_bound && next <= outside_bound)) {
         next = 0.5 * (inside_bound + outside_bound);
       }
       const double step = std::abs(next - lambda);
@@ -117,6 +169,57 @@ struct ChordFunction {
     return lambda;
   }
 };
+
+struct Chord {
+  double backward = 0.0, forward = 0.0;  // the chord is [-backward, forward] along m
+  double integral = 0.0;                 // integral of the depth along it, m^2
+  double centre = 0.0;                   // its depth-weighted centre, m from x0
+};
+
+// The common case, done in closed form: two cylinder sides crossing, the chord inside
+// both cylinders. Then x0 is on the common perpendicular, the depth along the chord is
+// even, g(lambda) = r_a + r_b - sqrt(rho_a^2 + sigma_a lambda^2) - sqrt(rho_b^2 + ...)
+// (rho = distance of x0 from each axis, sigma = sin^2 of the angle between m and the
+// axis), and the general search would find the same chord (its depth function is this
+// one wherever the feet on both axes stay inside the segments). Returns false when the
+// chord would leave a cylinder: the general path takes over.
+bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, double overlap,
+                    const Vec3& m, double guess, Chord& chord) {
+  const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
+  const double along_a = m.dot(a.axis), along_b = m.dot(b.axis);
+  const double sigma_a = (1.0 - along_a) * (1.0 + along_a);
+  const double sigma_b = (1.0 - along_b) * (1.0 + along_b);
+  if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
+  const double radius_sum = a.radius + b.radius;
+  // Newton in x = lambda^2 on G(x) = R - sqrt(rho_a^2 + sigma_a x) - sqrt(rho_b^2 + sigma_b x),
+  // convex and decreasing: from any start the iterates approach the root monotonically
+  // after the first step. The Hertz estimate is the root to leading order in delta/r.
+  double x = guess * guess;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const double da = std::sqrt(rho_a * rho_a + sigma_a * x);
+    const double db = std::sqrt(rho_b * rho_b + sigma_b * x);
+    const double value = radius_sum - da - db;
+    const double slope = -0.5 * (sigma_a / da + sigma_b / db);
+    const double next = std::max(0.0, x - value / slope);
+    const bool done = std::abs(next - x) <= 1e-15 * next;
+    x = next;
+    if (done) break;
+  }
+  const double lambda = std::sqrt(x);
+  const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
+  if (std::abs(u) + reach_a > a.half_length || std::abs(w) + reach_b > b.half_length) return false;
+  double integral = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    for (const double side : {-1.0, 1.0}) {
+      const double t = 0.5 * lambda * (1.0 + side * kGaussNodes[k]);
+      const double depth = radius_sum - std::sqrt(rho_a * rho_a + sigma_a * t * t) -
+                           std::sqrt(rho_b * rho_b + sigma_b * t * t);
+      integral += lambda * kGaussWeights[k] * std::max(0.0, depth);  // 2 halves x lambda/2
+    }
+  }
+  chord = Chord{lambda, lambda, integral, 0.0};
+  return true;
+}
 
 ContactPattern pattern_of(const Capsule& a, double u, const Capsule& b, double w) {
   const bool end_a = a.half_length == 0.0 || std::abs(u) == a.half_length;
@@ -165,23 +268,39 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
   g.point = x0;
   if (g.touching) {
     // The chord through x0 along the weakest relative curvature (cap weights taken at x0).
-    const RelativeCurvature k0 = relative_curvature(
-        g.normal, a.axis, a.radius,
-        cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius), b.axis, b.radius,
-        cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius));
-    const ChordFunction chord{a, b, x0, k0.major_direction};
-    // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
-    const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
-                                    (x0 - b.centre).norm() + b.half_length + b.radius);
+    const double w_a = cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius);
+    const double w_b = cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius);
+    const bool k0_weights_zero = w_a == 0.0 && w_b == 0.0;
+    const RelativeCurvature k0 =
+        relative_curvature(g.normal, a.axis, a.radius, w_a, b.axis, b.radius, w_b);
+    const Vec3& m = k0.major_direction;
     // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_min).
-    const double guess = k0.min > 0.0 ? 1.2 * std::sqrt(2.0 * g.overlap / k0.min) : outside;
-    // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
-    // steps from any start (quadratic convergence).
-    const double tolerance = 1e-12 * radius_sum;
-    const double forward = chord.root(+1.0, guess, outside, tolerance);
-    const double backward = chord.root(-1.0, guess, outside, tolerance);
-    g.line_length = forward + backward;
-    g.point = x0 + (0.5 * (forward - backward)) * k0.major_direction;
+    const double hertz_reach = k0.min > 0.0 ? std::sqrt(2.0 * g.overlap / k0.min) : 0.0;
+    Chord chord;
+    const bool crossing = g.pattern == ContactPattern::side_side && k0_weights_zero &&
+                          hertz_reach > 0.0 &&
+                          crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord);
+    if (!crossing) {
+      const ChordFunction depth{a, b, x0, m};
+      // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
+      const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
+                                      (x0 - b.centre).norm() + b.half_length + b.radius);
+      const double guess = hertz_reach > 0.0 ? 1.2 * hertz_reach : outside;
+      // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
+      // steps from any start (quadratic convergence).
+      const double tolerance = 1e-12 * radius_sum;
+      chord.forward = depth.root(+1.0, guess, outside, tolerance);
+      chord.backward = depth.root(-1.0, guess, outside, tolerance);
+      double moment = 0.0;
+      depth.integrate(chord.backward, chord.forward, chord.integral, moment);
+      chord.centre =
+          chord.integral > 0.0 ? moment / chord.integral : 0.5 * (chord.forward - chord.backward);
+    }
+    g.line_length = chord.forward + chord.backward;
+    g.line_depth_integral = chord.integral;
+    // The contact point is the depth-weighted centre of the chord (the centre of the line
+    // load): x0 itself for a crossing, the middle of the overlap for parallel cylinders.
+    g.point = x0 + chord.centre * m;
 
     g.cap_weight_i = cap_weight((g.point - a.centre).dot(a.axis), a.half_length, a.radius);
     g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);

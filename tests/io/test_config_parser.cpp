@@ -235,16 +235,17 @@ TEST_CASE("scene element counts: auto from the aspect ratio, spheres", "[io][con
 
 TEST_CASE("scene options: rest shape, initial motion, gravity, walls normalised",
           "[io][config][scene]") {
-  const ExperimentConfig c = parse_experiment(scene_with_fiber(
-                                                  R"({nodes: [[0, 0, 0], [0.01, 0, 0], [0.02, 0.005, 0]],
+  const ExperimentConfig c =
+      parse_experiment(scene_with_fiber(
+                           R"({nodes: [[0, 0, 0], [0.01, 0, 0], [0.02, 0.005, 0]],
        diameter: 2.0e-3, rest: as_given, velocity: [0.1, 0, 0], angular_velocity: [0, 0, 2],
        fixed: [1, 0]})",
-                                                  R"(  walls:
+                           R"(  walls:
     - {point: [0, 0, 0], normal: [0, 3, 4]}
 gravity: [0, 0, -9.81]
 global_damping: 2.5
 )"),
-                                              "opts.yaml");
+                       "opts.yaml");
   const SceneFiber& f = c.scene.fibers[0];
   CHECK_FALSE(f.rest_straight);
   CHECK(f.velocity == Vec3(0.1, 0, 0));
@@ -277,14 +278,12 @@ TEST_CASE("sweep files: base resolved beside the sweep, values in file order",
   CHECK_FALSE(is_sweep_file(FIBERDEM_SOURCE_DIR "/configs/no-such-file.yaml"));
   const SweepConfig s = load_sweep(path);
   CHECK(s.source_file == path);
-  CHECK(std::filesystem::equivalent(s.base,
-                                    FIBERDEM_SOURCE_DIR "/configs/triaxial_example.yaml"));
+  CHECK(std::filesystem::equivalent(s.base, FIBERDEM_SOURCE_DIR "/configs/triaxial_example.yaml"));
   CHECK(s.name == "phase-p10k");
   CHECK(s.replicas == 3);
   REQUIRE(s.vary.size() == 2);
   CHECK(s.vary[0].first == "fibers.aspect_ratio");
-  CHECK(s.vary[0].second ==
-        std::vector<std::string>{"2", "4", "7", "10", "13", "16", "20", "25"});
+  CHECK(s.vary[0].second == std::vector<std::string>{"2", "4", "7", "10", "13", "16", "20", "25"});
   CHECK(s.vary[1].first == "contact.friction");
   CHECK(s.vary[1].second == std::vector<std::string>{"0.05", "0.2", "0.4", "0.8", "1.4"});
 }
@@ -292,12 +291,12 @@ TEST_CASE("sweep files: base resolved beside the sweep, values in file order",
 TEST_CASE("sweep defaults: name from the stem, one replica; vector values as YAML",
           "[io][config][sweep]") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("fiberdem_test_sweep_" + std::to_string(std::random_device{}()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fiberdem_test_sweep_" + std::to_string(std::random_device{}()));
   fs::create_directories(dir / "bases");
   {
-    std::ofstream(dir / "bases" / "base.yaml") << scene_with_fiber(
-        "{start: [0, 0, 0], end: [0.06, 0, 0], diameter: 2.4e-3}");
+    std::ofstream(dir / "bases" / "base.yaml")
+        << scene_with_fiber("{start: [0, 0, 0], end: [0.06, 0, 0], diameter: 2.4e-3}");
     std::ofstream(dir / "my-sweep.yaml") << "base: bases/base.yaml\n"
                                             "vary:\n"
                                             "  gravity: [[0, 0, -9.81], [0, 0, 0]]\n"
@@ -311,8 +310,7 @@ TEST_CASE("sweep defaults: name from the stem, one replica; vector values as YAM
   CHECK(s.vary[0].second == std::vector<std::string>{"[0, 0, -9.81]", "[0, 0, 0]"});
   CHECK(s.vary[1].second == std::vector<std::string>{"auto", "5"});
   // The stored texts are exactly what apply_override takes.
-  const ExperimentConfig c =
-      load_experiment(s.base, {s.vary[0].first + "=" + s.vary[0].second[0]});
+  const ExperimentConfig c = load_experiment(s.base, {s.vary[0].first + "=" + s.vary[0].second[0]});
   CHECK(c.gravity == Vec3(0, 0, -9.81));
   fs::remove_all(dir);
 }

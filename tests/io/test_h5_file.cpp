@@ -205,7 +205,7 @@ TEST_CASE("writing again overwrites datasets and attributes, whatever their type
   CHECK(f.exists("/final/positions"));
 }
 
-TEST_CASE("list returns child names sorted; exists sees groups and datasets", "[io][h5]") {
+TEST_CASE("list returns sorted child names and exists sees groups and datasets", "[io][h5]") {
   TempDir dir;
   File f = File::create(dir.file("list.h5"));
   for (const char* name : {"stress_lateral", "time", "coordination", "strain", "kinetic_energy"})

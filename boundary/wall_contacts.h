@@ -1,0 +1,106 @@
+// The element-wall contact pass. Each axis end of an element that penetrates a wall is a
+// sphere-plane contact (contact/geometry/segment_plane.h) evaluated by the same contact
+// model as element pairs, with the wall as a rigid body j of infinite mass moving at its
+// velocity. History is kept per (element, wall, end), so a capsule lying flat carries two
+// springs and one end lifting off does not disturb the other.
+//
+// Parallel over elements; each element sums its wall contacts in wall order, and each
+// wall's total force is the sum over elements in element order (serial), so the results
+// do not depend on the thread count.
+#pragma once
+
+#include <vector>
+
+#include "boundary/wall.h"
+#include "contact/capsule_shape.h"
+#include "contact/pair_state.h"
+#include "contact/relative_motion.h"
+#include "core/element_store.h"
+
+namespace fiberdem {
+
+class WallContacts {
+ public:
+  /// Sizes the history for the store and walls (keeps nothing: call once at set-up and
+  /// whenever the element count or wall count changes).
+  void reset(std::size_t elements, std::size_t walls);
+
+  /// Adds wall forces to the elements and fills each wall's force/stiffness/contacts.
+  template <class Model>
+  void compute(ElementStore& store, std::vector<Wall>& walls, const Model& model, double dt);
+
+  /// Touching (element, wall, end) contacts after the last compute().
+  std::size_t active_count() const;
+  /// Normal force of every touching wall contact after the last compute(), N.
+  std::vector<double> normal_forces() const;
+
+ private:
+  std::size_t walls_ = 0;
+  // Indexed [(element * walls + wall) * 2 + end].
+  std::vector<PairState> state_;
+  std::vector<std::uint8_t> touching_;
+  std::vector<double> normal_force_, stiffness_;
+  std::vector<Vec3> force_on_wall_;  // [(element * walls + wall)]
+};
+
+template <class Model>
+void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Model& model, double dt) {
+  const std::size_t nw = walls.size();
+  if (nw == 0) return;
+  if (nw != walls_ || state_.size() != 2 * nw * s.size()) reset(s.size(), nw);
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t e = 0; e < n; ++e) {
+    const Capsule c = make_capsule(s.position[e], s.orientation[e], s.half_length[e], s.radius[e]);
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::size_t slot = static_cast<std::size_t>(e) * nw + w;
+      const PlaneContacts pc = segment_plane(c, walls[w].plane);
+      bool touched[2] = {false, false};
+      Vec3 on_wall = Vec3::Zero();
+      for (int k = 0; k < pc.count; ++k) {
+        const std::size_t h = 2 * slot + static_cast<std::size_t>(pc.end[k]);
+        const ContactGeometry& g = pc.contact[k];
+        const RelativeMotion motion =
+            relative_motion(g, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
+        const PairState state = touching_[h] ? state_[h] : PairState{};
+        const auto r = model.force(g, motion, state, s.mass[e], dt);
+        state_[h] = r.state;
+        normal_force_[h] = r.normal_force;
+        stiffness_[h] = r.normal_stiffness;
+        touched[pc.end[k]] = true;
+        f += r.force_on_i;
+        t += r.torque_on_i;
+        on_wall -= r.force_on_i;
+      }
+      for (int end = 0; end < 2; ++end) {
+        const std::size_t h = 2 * slot + static_cast<std::size_t>(end);
+        touching_[h] = touched[end] ? 1 : 0;
+        if (!touched[end]) {
+          state_[h] = PairState{};
+          normal_force_[h] = 0.0;
+          stiffness_[h] = 0.0;
+        }
+      }
+      force_on_wall_[slot] = on_wall;
+    }
+    s.force[e] += f;
+    s.torque[e] += t;
+  }
+  for (std::size_t w = 0; w < nw; ++w) {
+    Wall& wall = walls[w];
+    wall.force.setZero();
+    wall.normal_stiffness = 0.0;
+    wall.contacts = 0;
+    for (std::size_t e = 0; e < s.size(); ++e) {
+      const std::size_t slot = e * nw + w;
+      wall.force += force_on_wall_[slot];
+      for (int end = 0; end < 2; ++end) {
+        wall.normal_stiffness += stiffness_[2 * slot + end];
+        wall.contacts += touching_[2 * slot + end];
+      }
+    }
+  }
+}
+
+}  // namespace fiberdem
