@@ -16,6 +16,7 @@
 #include "contact/pair_state.h"
 #include "contact/relative_motion.h"
 #include "core/element_store.h"
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -49,7 +50,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
   if (nw == 0) return;
   if (nw != walls_ || state_.size() != 2 * nw * s.size()) reset(s.size(), nw);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t e = 0; e < n; ++e) {
     const Capsule c = make_capsule(s.position[e], s.orientation[e], s.half_length[e], s.radius[e]);
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();

@@ -1,6 +1,7 @@
 #include "contact/contact_pass.h"
 
 #include <numeric>
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -29,7 +30,7 @@ void ContactPass::find_active(const ElementStore& s, const NeighborList& list) {
     const std::size_t body_i = swapped_[m] ? pairs[m].j : pairs[m].i;
     return body_i == e ? geometry_[m].s : geometry_[m].t;
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const ContactGeometry& g = geometry_[k];
     bool duplicate = false;
@@ -59,7 +60,7 @@ void ContactPass::find_active(const ElementStore& s, const NeighborList& list) {
 void ContactPass::gather(ElementStore& s, const NeighborList& list) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t e = 0; e < n; ++e) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     std::uint32_t count = 0;

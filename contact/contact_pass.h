@@ -20,6 +20,7 @@
 #include "contact/relative_motion.h"
 #include "core/element_store.h"
 #include "core/neighbor_list.h"
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -67,14 +68,14 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                           double dt) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
     geometry_[k] = segment_segment(element_capsule(s, a), element_capsule(s, b));
   }
   find_active(s, list);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     if (!active_[k]) {
       new_state_[k] = PairState{};

@@ -1,4 +1,5 @@
 #include "contact/joint_handoff.h"
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -21,7 +22,7 @@ std::vector<std::array<std::uint32_t, 4>> joint_neighbor_slots(const ElementStor
   const auto& pairs = list.pairs();
   std::vector<std::array<std::uint32_t, 4>> table(pairs.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const std::size_t i = pairs[k].i, j = pairs[k].j;
     auto shifted = [&](std::size_t e, int dir, std::size_t partner) {

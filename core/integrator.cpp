@@ -1,4 +1,5 @@
 #include "core/integrator.h"
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -17,7 +18,7 @@ inline Vec3 momentum_from_angular_velocity(const Vec3& a, const Vec3& w, double 
 
 void kick(ElementStore& s, double h) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
     s.velocity[i] += (h / s.mass[i]) * s.force[i];
@@ -32,7 +33,7 @@ void kick(ElementStore& s, double h) {
 
 void drift(ElementStore& s, double dt) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
     s.position[i] += dt * s.velocity[i];
@@ -56,7 +57,7 @@ void drift(ElementStore& s, double dt) {
 
 void add_body_forces(ElementStore& s, const Vec3& gravity, double gamma) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     Vec3 f = s.external_force[i] + s.mass[i] * gravity;
     Vec3 t = s.external_torque[i];

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -100,7 +101,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
   }
 
   const std::vector<std::uint32_t> excl = contact_exclusion_end(s);
-  const int threads = omp_get_max_threads();
+  const int threads = parallel_worth(static_cast<std::ptrdiff_t>(n)) ? omp_get_max_threads() : 1;
   thread_pairs_.resize(static_cast<std::size_t>(threads));
   // Each thread takes a contiguous block of elements i (static schedule), so concatenating
   // the thread buffers in thread order gives pairs sorted by i on any thread count.
@@ -131,7 +132,8 @@ void NeighborList::build(const ElementStore& s, double skin) {
       for (std::uint32_t j : found) mine.push_back({static_cast<std::uint32_t>(i), j});
     }
   }
-  for (const auto& part : thread_pairs_) pairs_.insert(pairs_.end(), part.begin(), part.end());
+  for (int t = 0; t < threads; ++t)
+    pairs_.insert(pairs_.end(), thread_pairs_[t].begin(), thread_pairs_[t].end());
 
   // Per-element slot lists (CSR). Slots are visited in ascending order, so each element's
   // list is ascending too.
@@ -153,7 +155,7 @@ bool NeighborList::needs_rebuild(const ElementStore& s) const {
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if ((axis_end(s, i, -1.0) - end_a_[i]).squaredNorm() > limit2 ||
         (axis_end(s, i, 1.0) - end_b_[i]).squaredNorm() > limit2)

@@ -80,6 +80,8 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
     out.append_scalar("time", sim.time());
     out.append_scalar("kinetic_energy", sim.kinetic_energy());
     out.append_scalar("bond_energy", sim.bond_energy());
+    out.append_scalar("contacts", static_cast<double>(sim.contacts().active_count()));
+    out.append_scalar("wall_contacts", static_cast<double>(sim.wall_contacts().active_count()));
     if (with_positions) out.append_positions(sim.elements());
     out.flush();
   };

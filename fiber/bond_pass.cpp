@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "core/parallel.h"
 
 namespace fiberdem {
 
 void compute_bonds(ElementStore& s, BondStore& b) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel
+#pragma omp parallel if (parallel_worth(n))
   {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

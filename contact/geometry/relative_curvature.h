@@ -71,7 +71,7 @@ inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis
   const double m11 = c_i * pi1 * pi1 + c_j * pj1 * pj1;
   const double m22 = c_i * pi2 * pi2 + c_j * pj2 * pj2;
   const double m12 = c_i * pi1 * pi2 + c_j * pj1 * pj2;
-  const double spread = std::hypot(m11 - m22, 2.0 * m12);
+  const double spread = std::sqrt((m11 - m22) * (m11 - m22) + 4.0 * m12 * m12);
 
   // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
   // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
@@ -83,8 +83,18 @@ inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis
   RelativeCurvature k;
   k.max = k_sum - 0.5 * (m11 + m22 - spread);  // >= k_sum/2 > 0
   k.min = std::max(0.0, det / k.max);
-  const double psi = 0.5 * std::atan2(2.0 * m12, m11 - m22);  // largest eigenvector of M
-  k.major_direction = std::cos(psi) * e1 + std::sin(psi) * e2;
+  // Eigenvector of M's largest eigenvalue mu = (m11 + m22 + spread)/2: (m12, mu - m11) or
+  // (mu - m22, m12), whichever is longer (the other can vanish). M ~ 0 or isotropic
+  // (every direction is principal): e1, by the fixed rule of any_perpendicular.
+  const double mu = 0.5 * (m11 + m22 + spread);
+  const double x1 = m12, y1 = mu - m11, x2 = mu - m22, y2 = m12;
+  const double n1 = x1 * x1 + y1 * y1, n2 = x2 * x2 + y2 * y2;
+  if (std::max(n1, n2) > 1e-30 * k_sum * k_sum) {
+    k.major_direction = n1 >= n2 ? Vec3((x1 * e1 + y1 * e2) / std::sqrt(n1))
+                                 : Vec3((x2 * e1 + y2 * e2) / std::sqrt(n2));
+  } else {
+    k.major_direction = e1;
+  }
   return k;
 }
 

@@ -201,7 +201,7 @@ bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, doub
     const double value = radius_sum - da - db;
     const double slope = -0.5 * (sigma_a / da + sigma_b / db);
     const double next = std::max(0.0, x - value / slope);
-    const bool done = std::abs(next - x) <= 1e-15 * next;
+    const bool done = std::abs(next - x) <= 1e-12 * next;  // round-off is ~1e-14 of x
     x = next;
     if (done) break;
   }
@@ -304,8 +304,10 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
 
     g.cap_weight_i = cap_weight((g.point - a.centre).dot(a.axis), a.half_length, a.radius);
     g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);
-    const RelativeCurvature k = relative_curvature(g.normal, a.axis, a.radius, g.cap_weight_i,
-                                                   b.axis, b.radius, g.cap_weight_j);
+    const RelativeCurvature k = g.cap_weight_i == w_a && g.cap_weight_j == w_b
+                                    ? k0
+                                    : relative_curvature(g.normal, a.axis, a.radius, g.cap_weight_i,
+                                                         b.axis, b.radius, g.cap_weight_j);
     g.curvature_min = k.min;
     g.curvature_max = k.max;
   }

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/neighbor_list.h"
+#include "core/parallel.h"
 #include "fiber/fiber_builder.h"
 
 using namespace fiberdem;
@@ -106,7 +107,8 @@ TEST_CASE("per-element slot lists index every pair twice, ascending", "[core][ne
 }
 
 TEST_CASE("the pair list does not depend on the thread count", "[core][neighbor]") {
-  ElementStore s = random_packing(300, 8, 0.02);
+  ElementStore s = random_packing(800, 8, 0.02);
+  REQUIRE(s.size() > 2 * kMinParallelItems);  // large enough to run in parallel
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   NeighborList one;

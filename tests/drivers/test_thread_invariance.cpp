@@ -14,27 +14,39 @@ using fiberdem::test::TempDir;
 
 namespace {
 
-// 24 bent, twisted, loaded fibers of 12 elements: enough elements that every parallel
-// loop is split between the threads.
+// A crossed pile of 100 fibers of 12 elements (1200 elements, more than the threshold at
+// which loops go parallel) in 5 layers whose spacing is slightly below the diameter, so
+// contacts start at once; they fall onto a frictional floor under gravity with loads,
+// spin, global and bond damping. Every force pass runs split between the threads.
 std::string scene_text() {
   std::string s = R"(experiment: scene
 name: threads
-duration: 0.01
+duration: 0.004
 gravity: [0, 0, -9.81]
 global_damping: 0.5
-material: {bond_damping: 0.2}
+material: {bond_damping: 0.2, restitution: 0.6}
+contact: {friction: 0.8, wall_friction: 0.4}
 output: {sample_time: 1.0e-3}
 scene:
+  walls:
+    - {point: [0, 0, 0], normal: [0, 0, 1]}
   fibers:
 )";
-  for (int k = 0; k < 24; ++k) {
-    const double y = 0.01 * k;
-    s += fmt::format(
-        "    - {{start: [0, {0}, 0], end: [0.06, {0}, {1}], diameter: 2.4e-3, elements: 12,\n"
-        "       velocity: [0.01, 0, {2}], angular_velocity: [{3}, 0.5, 0], fixed: [{4}],\n"
-        "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
-        "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]}}\n",
-        y, 0.001 * (k % 5), -0.02 * (k % 3), 2.0 * (k % 4), k % 12);
+  const double d = 2.4e-3, length = 0.06, gap = 2.6e-3;
+  for (int layer = 0; layer < 5; ++layer) {
+    const double z = 1.25e-3 + layer * 0.97 * d;
+    for (int k = 0; k < 20; ++k) {
+      const double u = k * gap, tilt = 1e-4 * ((k * 7 + layer * 3) % 5 - 2);
+      const bool along_x = layer % 2 == 0;
+      const double x0 = along_x ? 0.0 : u, y0 = along_x ? u : 0.0;
+      const double x1 = along_x ? length : u, y1 = along_x ? u : length;
+      s += fmt::format(
+          "    - {{start: [{}, {}, {}], end: [{}, {}, {}], diameter: {}, elements: 12,\n"
+          "       velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"
+          "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
+          "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]}}\n",
+          x0, y0, z, x1, y1, z + tilt, d, -0.02 * (k % 3), 2.0 * (k % 4));
+    }
   }
   return s;
 }
@@ -85,6 +97,6 @@ TEST_CASE("result files are bit-identical on 1 and 2 threads", "[drivers][determ
   CHECK(compared >= 10);
   // The run really moved: the last positions differ from the first.
   const auto x = one.read_doubles("/timeseries/positions");
-  const std::size_t row = 24 * 12 * 3;
+  const std::size_t row = 100 * 12 * 3;
   CHECK(std::memcmp(x.data(), x.data() + x.size() - row, row * sizeof(double)) != 0);
 }

@@ -111,7 +111,7 @@ TEST_CASE("cantilever deflection scales as F, 1/E and 1/d^4", "[validation][cant
   SECTION("load") {
     for (const double k : {2.0, 4.0}) {
       const double ratio = static_deflection(base, k * f0).deflection / delta0;
-      report("cantilever scaling: delta(" + yaml(k) + " F)/(k delta(F)) - 1", ratio / k - 1.0);
+      report("cantilever scaling: delta(" + label(k) + " F)/(k delta(F)) - 1", ratio / k - 1.0);
       // Linear to the geometric non-linearity (k delta/a)^2 ~ 2e-7 and the residual motion.
       CHECK(ratio == Approx(k).epsilon(3e-6));
     }
@@ -119,7 +119,7 @@ TEST_CASE("cantilever deflection scales as F, 1/E and 1/d^4", "[validation][cant
   SECTION("Young's modulus") {
     for (const double k : {2.0, 4.0}) {
       const double ratio = static_deflection(beam(n, 1e-3, k * 6.35e6), f0).deflection / delta0;
-      report("cantilever scaling: k delta(" + yaml(k) + " E)/delta(E) - 1", ratio * k - 1.0);
+      report("cantilever scaling: k delta(" + label(k) + " E)/delta(E) - 1", ratio * k - 1.0);
       // Every stiffness scales with E: exact but for the residual motion.
       CHECK(ratio == Approx(1.0 / k).epsilon(3e-6));
     }
@@ -133,7 +133,8 @@ TEST_CASE("cantilever deflection scales as F, 1/E and 1/d^4", "[validation][cant
       const double ratio = static_deflection(thick, f0).deflection / delta0;
       // Bending scales as 1/d^4, the shear springs as 1/d^2: the chain's closed form.
       const double predicted = thick.chain_deflection(f0) / base.chain_deflection(f0);
-      report("cantilever scaling: delta(" + yaml(k) + " d)/delta(d) * k^4", ratio * std::pow(k, 4));
+      report("cantilever scaling: delta(" + label(k) + " d)/delta(d) * k^4",
+             ratio * std::pow(k, 4));
       report("cantilever scaling: predicted ratio * k^4", predicted * std::pow(k, 4));
       CHECK(ratio == Approx(predicted).epsilon(3e-6));
       // And 1/d^4 itself up to the shear term 3 EI/(G A a^2) (4e-4 at d = 1 mm, x k^2).

@@ -64,6 +64,13 @@ inline std::string yaml(double x) {
   return o.str();
 }
 
+/// A number for messages, %g.
+inline std::string label(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
 /// Material and numerics of the validation scenes.
 struct SceneMaterial {
   double density = 1261.0;
