@@ -14,6 +14,7 @@
 #include "drivers/run_error.h"
 #include "drivers/scene_experiment.h"
 #include "drivers/sweep_command.h"
+#include "drivers/triaxial_experiment.h"
 #include "fiberdem_version.h"
 #include "io/config_error.h"
 #include "io/config_parser.h"
@@ -31,11 +32,9 @@ int run_command(const std::string& config_path, const std::vector<std::string>& 
   std::vector<std::string> all = overrides;
   if (force) all.push_back("numerics.force_time_step=true");
   const ExperimentConfig config = load_experiment(config_path, all);
-  if (config.experiment != ExperimentKind::scene)
-    throw ConfigError(config_path, "experiment", "triaxial",
-                      "the triaxial experiment is not available in this version of fiberdem "
-                      "(scene experiments are)");
-  const RunSummary s = run_scene_experiment(config, options);
+  const RunSummary s = config.experiment == ExperimentKind::scene
+                           ? run_scene_experiment(config, options)
+                           : run_triaxial_experiment(config, options);
   std::printf("%s\n", s.result_path.c_str());
   return 0;
 }

@@ -53,7 +53,8 @@ std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementS
 // The largest speed a contact may see, for the Hertz contact-duration limit: the
 // configured value, or the fastest initial element or wall speed and the free-fall
 // speed across the scene, with a floor of 0.1 m/s.
-double expected_impact_speed(const ExperimentConfig& c, const ElementStore& s) {
+double expected_impact_speed(const ExperimentConfig& c, const ElementStore& s,
+                             const std::vector<Wall>& walls) {
   if (c.numerics.impact_speed) return *c.numerics.impact_speed;
   double v = 0.1;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -64,12 +65,13 @@ double expected_impact_speed(const ExperimentConfig& c, const ElementStore& s) {
     hi = hi.cwiseMax(s.position[i]);
   }
   for (const SceneWall& w : c.scene.walls) v = std::max(v, w.velocity.norm());
+  for (const Wall& w : walls) v = std::max(v, w.velocity.norm());
   if (s.size() > 0) v = std::max(v, std::sqrt(2.0 * c.gravity.norm() * (hi - lo).norm()));
   return v;
 }
 
 TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s,
-                                const BondStore& b) {
+                                const BondStore& b, const std::vector<Wall>& walls) {
   std::vector<TimeStepLimit> limits = bond_time_step_limits(s, b, c.material.bond_damping);
   const MaterialConfig& m = c.material;
   const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
@@ -83,7 +85,7 @@ TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s
     const double e_eff = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
     limits.push_back({"Hertz contact duration",
                       hertz_contact_duration(0.5 * m_min, 0.5 * r_min, e_eff,
-                                             expected_impact_speed(c, s))});
+                                             expected_impact_speed(c, s, walls))});
   }
   TimeStepChoice choice = choose_time_step(limits, c.numerics.time_step_safety);
   if (!c.numerics.time_step && c.output.sample_time) {
@@ -119,29 +121,35 @@ std::uint64_t steps_for(double duration, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(duration / dt)));
 }
 
-Simulation::Simulation(const ExperimentConfig& config) : config_(config) {
-  if (config_.experiment != ExperimentKind::scene)
-    throw ConfigError(config_.source_file, "experiment", "triaxial",
-                      "the triaxial experiment is not available in this version; use 'scene'");
-  const std::vector<std::uint8_t> rest_straight = build_scene_fibers(config_, elements_);
-  const BondMaterial bond_material{config_.material.youngs_modulus, config_.material.poisson_ratio,
-                                   config_.material.bond_damping};
-  bonds_ = make_bonds(elements_, bond_material, rest_straight);
-  for (const SceneWall& w : config_.scene.walls) walls_.push_back(Wall{{w.point, w.normal}, w.velocity});
+SimulationSetup scene_setup(const ExperimentConfig& c) {
+  SimulationSetup setup;
+  setup.rest_straight = build_scene_fibers(c, setup.elements);
+  for (const SceneWall& w : c.scene.walls) setup.walls.push_back(Wall{{w.point, w.normal}, w.velocity});
+  return setup;
+}
+
+Simulation::Simulation(const ExperimentConfig& config) : Simulation(config, scene_setup(config)) {}
+
+Simulation::Simulation(const ExperimentConfig& config, SimulationSetup setup)
+    : config_(config), elements_(std::move(setup.elements)), walls_(std::move(setup.walls)) {
   const MaterialConfig& m = config_.material;
+  bonds_ = make_bonds(elements_, {m.youngs_modulus, m.poisson_ratio, m.bond_damping},
+                      setup.rest_straight);
   element_model_ = FiberContactModel(
       same_material(m.youngs_modulus, m.poisson_ratio, m.restitution, config_.contact.friction));
   wall_model_ = FiberContactModel(against_rigid_wall(m.youngs_modulus, m.poisson_ratio,
                                                      m.restitution, config_.contact.wall_friction));
-  skin_ = default_neighbor_skin(elements_);
+  skin_ = config_.numerics.neighbor_skin ? *config_.numerics.neighbor_skin
+                                         : default_neighbor_skin(elements_);
+  global_damping_ = config_.global_damping;
   wall_contacts_.reset(elements_.size(), walls_.size());
-  time_step_ = select_time_step(config_, elements_, bonds_);
+  time_step_ = select_time_step(config_, elements_, bonds_, walls_);
   compute_forces();
 }
 
 void Simulation::compute_forces() {
   elements_.clear_forces();
-  add_body_forces(elements_, config_.gravity, config_.global_damping);
+  add_body_forces(elements_, config_.gravity, global_damping_);
   compute_bonds(elements_, bonds_);
   if (neighbors_.update(elements_, skin_)) contacts_.on_rebuild(elements_, neighbors_);
   contacts_.compute(elements_, neighbors_, element_model_, time_step_.time_step);

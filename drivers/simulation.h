@@ -21,12 +21,25 @@
 
 namespace fiberdem {
 
+/// What a simulation starts from: the elements, the rest shape of each fiber's bonds and
+/// the walls.
+struct SimulationSetup {
+  ElementStore elements;
+  std::vector<std::uint8_t> rest_straight;  ///< per fiber; empty = all straight
+  std::vector<Wall> walls;
+};
+
+/// The set-up of a scene experiment: its fibers (fixed elements, loads, initial motion)
+/// and walls.
+SimulationSetup scene_setup(const ExperimentConfig& config);
+
 class Simulation {
  public:
-  /// Builds the scene (fibers, fixed elements, loads, initial velocities) and chooses the
-  /// time step. Throws ConfigError when the time step is above the stability limit and
-  /// numerics.force_time_step is off.
+  /// Builds the scene of a scene experiment and chooses the time step. Throws ConfigError
+  /// when the time step is above the stability limit and numerics.force_time_step is off.
   explicit Simulation(const ExperimentConfig& config);
+  /// Starts from a prepared set-up (e.g. a generated packing in a triaxial box).
+  Simulation(const ExperimentConfig& config, SimulationSetup setup);
 
   /// One time step of length time_step().
   void step();
@@ -50,6 +63,9 @@ class Simulation {
   const WallContacts& wall_contacts() const { return wall_contacts_; }
   /// Verlet skin of the neighbor list, m.
   double neighbor_skin() const { return skin_; }
+  /// Global viscous damping now in force, 1/s (changes take effect at the next step).
+  double global_damping() const { return global_damping_; }
+  void set_global_damping(double gamma) { global_damping_ = gamma; }
 
   /// Kinetic energy now, J.
   double kinetic_energy() const;
@@ -71,6 +87,7 @@ class Simulation {
   WallContacts wall_contacts_;
   FiberContactModel element_model_, wall_model_;
   double skin_ = 0.0;
+  double global_damping_ = 0.0;
   TimeStepChoice time_step_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

@@ -40,6 +40,13 @@ struct TriaxialConfig {
   double initial_solid_fraction = 0.05;   ///< (0, 0.74)
   double compression_strain_rate = 0.5;   ///< 1/s, > 0
   double final_strain = 0.3;              ///< (0, 1)
+  // Servo and preparation (added keys; see docs/configuration.md).
+  double servo_gain = 0.5;                ///< alpha in G = alpha/(K_c dt), (0, 1]
+  std::optional<double> servo_max_speed;  ///< m/s; empty = auto
+  double preparation_tolerance = 0.02;    ///< wall stresses within this fraction of p, (0, 1)
+  double preparation_force_ratio = 0.01;  ///< unbalanced-force ratio below this, (0, 1)
+  double preparation_max_time = 2.0;      ///< s of simulated time before giving up, > 0
+  double preparation_damping = 0.0;       ///< global damping during preparation only, 1/s
 };
 
 struct NumericsConfig {
@@ -47,6 +54,7 @@ struct NumericsConfig {
   double time_step_safety = 0.2;     ///< (0, 1]
   bool force_time_step = false;      ///< accept a time step above the stability limit
   std::optional<double> impact_speed;///< m/s for the contact-duration limit; empty = auto
+  std::optional<double> neighbor_skin;///< Verlet skin, m; empty = auto (half the radius)
 };
 
 struct OutputConfig {
@@ -55,6 +63,7 @@ struct OutputConfig {
   double snapshot_strain = 0.05;             ///< 0 = no snapshots
   std::vector<double> bond_force_strains{};  ///< strains at which bond forces are stored
   std::optional<double> sample_time;         ///< scene time-series interval, s
+  int thermo_interval = 10000;               ///< steps between thermo lines in the log
 };
 
 struct SceneLoad {
@@ -100,9 +109,9 @@ struct ExperimentConfig {
   TriaxialConfig triaxial;     ///< triaxial only
   NumericsConfig numerics;
   OutputConfig output;
+  Vec3 gravity = Vec3::Zero(); ///< m/s^2 (triaxial: off unless set)
   // scene only
   double duration = 0.0;       ///< s, required for a scene, > 0
-  Vec3 gravity = Vec3::Zero(); ///< m/s^2
   double global_damping = 0.0; ///< 1/s, >= 0
   SceneConfig scene;
 

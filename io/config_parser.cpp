@@ -94,6 +94,13 @@ TriaxialConfig parse_triaxial(const YamlReader& t) {
   t.read("initial_solid_fraction", c.initial_solid_fraction, Interval::open(0.0, 0.74));
   t.read("compression_strain_rate", c.compression_strain_rate, Interval::above(0.0));
   t.read("final_strain", c.final_strain, Interval::open(0.0, 1.0));
+  t.read("servo_gain", c.servo_gain, Interval::open_closed(0.0, 1.0));
+  if (t.has("servo_max_speed"))
+    c.servo_max_speed = t.child("servo_max_speed").number_or_auto(Interval::above(0.0));
+  t.read("preparation_tolerance", c.preparation_tolerance, Interval::open(0.0, 1.0));
+  t.read("preparation_force_ratio", c.preparation_force_ratio, Interval::open(0.0, 1.0));
+  t.read("preparation_max_time", c.preparation_max_time, Interval::above(0.0));
+  t.read("preparation_damping", c.preparation_damping, Interval::at_least(0.0));
   return c;
 }
 
@@ -105,6 +112,8 @@ NumericsConfig parse_numerics(const YamlReader& n, ExperimentKind kind) {
   n.read("force_time_step", c.force_time_step);
   if (n.has("impact_speed"))
     c.impact_speed = n.child("impact_speed").number_or_auto(Interval::above(0.0));
+  if (n.has("neighbor_skin"))
+    c.neighbor_skin = n.child("neighbor_skin").number_or_auto(Interval::above(0.0));
   return c;
 }
 
@@ -131,6 +140,7 @@ OutputConfig parse_output(const YamlReader& o, ExperimentKind kind, double final
     }
   }
   if (o.has("sample_time")) c.sample_time = o.child("sample_time").number(Interval::above(0.0));
+  o.read("thermo_interval", c.thermo_interval, 1, kIntMax);
   return c;
 }
 
@@ -179,10 +189,10 @@ ExperimentConfig build_experiment(const YAML::Node& tree, const std::string& fil
     c.triaxial = parse_triaxial(root.child("triaxial"));
   } else {
     c.duration = root.require("duration").number(Interval::above(0.0));
-    root.read("gravity", c.gravity);
     root.read("global_damping", c.global_damping, Interval::at_least(0.0));
     c.scene = parse_scene_section(root.child("scene"));
   }
+  root.read("gravity", c.gravity);
   c.numerics = parse_numerics(root.child("numerics"), kind);
   c.output = parse_output(root.child("output"), kind, c.triaxial.final_strain);
   return c;

@@ -48,7 +48,10 @@ void ResultWriter::write_topology(const ElementStore& s) {
 
 void ResultWriter::append_scalar(const std::string& name, double value) {
   auto it = series_.find(name);
-  if (it == series_.end()) it = series_.emplace(name, file_.appendable("/timeseries/" + name)).first;
+  if (it == series_.end()) {
+    const std::string path = name.starts_with('/') ? name : "/timeseries/" + name;
+    it = series_.emplace(name, file_.appendable(path)).first;
+  }
   it->second.append(value);
 }
 
@@ -62,6 +65,46 @@ void ResultWriter::append_positions(const ElementStore& s) {
   it->second.append(row.data());
 }
 
+void ResultWriter::append_row(const std::string& name, const std::vector<double>& row,
+                              const h5::Dims& shape) {
+  auto it = series_.find(name);
+  if (it == series_.end()) it = series_.emplace(name, file_.appendable("/timeseries/" + name, shape)).first;
+  it->second.append(row.data());
+}
+
+void ResultWriter::write_attribute(const std::string& object, const std::string& name,
+                                   double value) {
+  file_.write_attribute(object, name, value);
+}
+
+namespace {
+
+void flatten_state(const ElementStore& s, std::vector<double>& x, std::vector<double>& q) {
+  const std::size_t n = s.size();
+  x.resize(3 * n);
+  q.resize(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) x[3 * i + d] = s.position[i][d];
+    const Quat& o = s.orientation[i];
+    q[4 * i + 0] = o.w();
+    q[4 * i + 1] = o.x();
+    q[4 * i + 2] = o.y();
+    q[4 * i + 3] = o.z();
+  }
+}
+
+}  // namespace
+
+void ResultWriter::write_snapshot(int k, const ElementStore& s, double time, double strain) {
+  const std::string g = "/snapshots/" + std::to_string(k);
+  std::vector<double> x, q;
+  flatten_state(s, x, q);
+  file_.write_dataset(g + "/positions", x, {s.size(), 3});
+  file_.write_dataset(g + "/orientations", q, {s.size(), 4});
+  file_.write_attribute(g, "time", time);
+  file_.write_attribute(g, "strain", strain);
+}
+
 void ResultWriter::flush() { file_.flush(); }
 
 void ResultWriter::write_dataset(const std::string& path, const std::vector<double>& data,
@@ -71,19 +114,13 @@ void ResultWriter::write_dataset(const std::string& path, const std::vector<doub
 
 void ResultWriter::write_final_state(const ElementStore& s) {
   const std::size_t n = s.size();
-  std::vector<double> x(3 * n), q(4 * n), v(3 * n), w(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<double> x, q, v(3 * n), w(3 * n);
+  flatten_state(s, x, q);
+  for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) {
-      x[3 * i + d] = s.position[i][d];
       v[3 * i + d] = s.velocity[i][d];
       w[3 * i + d] = s.angular_velocity[i][d];
     }
-    const Quat& o = s.orientation[i];
-    q[4 * i + 0] = o.w();
-    q[4 * i + 1] = o.x();
-    q[4 * i + 2] = o.y();
-    q[4 * i + 3] = o.z();
-  }
   file_.write_dataset("/final/positions", x, {n, 3});
   file_.write_dataset("/final/orientations", q, {n, 4});
   file_.write_dataset("/final/velocities", v, {n, 3});

@@ -37,10 +37,18 @@ class ResultWriter {
   /// /fibers/first_element, /elements/half_length, /elements/radius.
   void write_topology(const ElementStore& store);
 
-  /// Appends one row to /timeseries/<name> (created on first use as a scalar series).
+  /// Appends one row to /timeseries/<name> (created on first use as a scalar series); a
+  /// name starting with '/' is a full path instead (e.g. /preparation/time).
   void append_scalar(const std::string& name, double value);
   /// Appends the positions of every element as one (N x 3) row of /timeseries/positions.
   void append_positions(const ElementStore& store);
+  /// Appends one row of a vector-valued series /timeseries/<name> (row shape given).
+  void append_row(const std::string& name, const std::vector<double>& row, const h5::Dims& shape);
+  /// Writes /snapshots/<k>/{positions, orientations} (and any extra datasets given by
+  /// the caller under the same group) with attributes time and strain.
+  void write_snapshot(int k, const ElementStore& store, double time, double strain);
+  /// Writes an attribute on an object of the file.
+  void write_attribute(const std::string& object, const std::string& name, double value);
   /// Makes every appended row durable.
   void flush();
 

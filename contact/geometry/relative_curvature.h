@@ -81,8 +81,8 @@ inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis
   const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
 
   RelativeCurvature k;
-  k.max = k_sum - 0.5 * (m11 + m22 - spread);  // >= k_sum/2 > 0
-  k.min = std::max(0.0, det / k.max);
+  k.max = k_sum - 0.5 * (m11 + m22 - spread);   // >= k_sum/2 > 0
+  k.min = std::clamp(det / k.max, 0.0, k.max);  // round-off can push it past max at q = 1
   // Eigenvector of M's largest eigenvalue mu = (m11 + m22 + spread)/2: (m12, mu - m11) or
   // (mu - m22, m12), whichever is longer (the other can vanish). M ~ 0 or isotropic
   // (every direction is principal): e1, by the fixed rule of any_perpendicular.

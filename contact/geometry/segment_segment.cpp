@@ -19,6 +19,9 @@ constexpr double kParallelSin2 = 1e-24;
 // |Q - P| below this fraction of r_i + r_j: the axes meet and (Q - P) has no direction
 // worth trusting (its round-off is ~1e-16 of the coordinates).
 constexpr double kMeetingFraction = 1e-9;
+// Below this anisotropy (K_max - K_min)/(K_max + K_min) of the relative curvature (i.e.
+// K_max/K_min < 1.5) the chord is blended towards the isotropic estimate (see below).
+constexpr double kIsotropyBlend = 0.2;
 
 // Nodes and weights of 4-point Gauss-Legendre on [-1, 1] (exact to degree 7).
 constexpr double kGaussNodes[2] = {0.3399810435848563, 0.8611363115940526};
@@ -270,17 +273,18 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
     // The chord through x0 along the weakest relative curvature (cap weights taken at x0).
     const double w_a = cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius);
     const double w_b = cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius);
-    const bool k0_weights_zero = w_a == 0.0 && w_b == 0.0;
     const RelativeCurvature k0 =
         relative_curvature(g.normal, a.axis, a.radius, w_a, b.axis, b.radius, w_b);
-    const Vec3& m = k0.major_direction;
-    // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_min).
-    const double hertz_reach = k0.min > 0.0 ? std::sqrt(2.0 * g.overlap / k0.min) : 0.0;
-    Chord chord;
-    const bool crossing = g.pattern == ContactPattern::side_side && k0_weights_zero &&
-                          hertz_reach > 0.0 &&
-                          crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord);
-    if (!crossing) {
+    // One chord, along direction m with curvature k_m there: closed form for a crossing
+    // inside both cylinders, else the bracketed search and the piecewise quadrature.
+    const auto chord_along = [&](const Vec3& m, double k_m) {
+      // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_m).
+      const double hertz_reach = k_m > 0.0 ? std::sqrt(2.0 * g.overlap / k_m) : 0.0;
+      Chord chord;
+      if (g.pattern == ContactPattern::side_side && w_a == 0.0 && w_b == 0.0 && hertz_reach > 0.0 &&
+          crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord)) {
+        return chord;
+      }
       const ChordFunction depth{a, b, x0, m};
       // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
       const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
@@ -295,12 +299,33 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
       depth.integrate(chord.backward, chord.forward, chord.integral, moment);
       chord.centre =
           chord.integral > 0.0 ? moment / chord.integral : 0.5 * (chord.forward - chord.backward);
-    }
+      return chord;
+    };
+    const Vec3& major = k0.major_direction;
+    const Chord chord = chord_along(major, k0.min);
     g.line_length = chord.forward + chord.backward;
     g.line_depth_integral = chord.integral;
     // The contact point is the depth-weighted centre of the chord (the centre of the line
     // load): x0 itself for a crossing, the middle of the overlap for parallel cylinders.
-    g.point = x0 + chord.centre * m;
+    Vec3 shift = chord.centre * major;
+    // Near an isotropic K the weakest direction is ill-defined: where K passes through
+    // isotropy (equal rods crossing at right angles, say) it swaps by 90 degrees, and a
+    // truncated chord would move the point and the line force with it. So below an
+    // anisotropy of kIsotropyBlend the chord is blended with what an isotropic contact
+    // implies in any direction: no shift from x0, and the parabolic interpenetration
+    // chord of K, length 2 sqrt(2 delta/K) with depth integral (2/3) l delta (its line
+    // force is then 1.11 F_H: the Hertz branch). The blend weight goes to 0 with the
+    // anisotropy, so the result no longer depends on the direction there.
+    const double anisotropy = (k0.max - k0.min) / (k0.max + k0.min);
+    if (anisotropy < kIsotropyBlend) {
+      const double own = anisotropy / kIsotropyBlend;
+      const double isotropic_length = 2.0 * std::sqrt(2.0 * g.overlap / (0.5 * (k0.min + k0.max)));
+      g.line_length = own * g.line_length + (1.0 - own) * isotropic_length;
+      g.line_depth_integral =
+          own * g.line_depth_integral + (1.0 - own) * (2.0 / 3.0) * isotropic_length * g.overlap;
+      shift *= own;
+    }
+    g.point = x0 + shift;
 
     g.cap_weight_i = cap_weight((g.point - a.centre).dot(a.axis), a.half_length, a.radius);
     g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);

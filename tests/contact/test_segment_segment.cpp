@@ -65,8 +65,10 @@ Vec3 tilted(const Vec3& d, double theta, std::mt19937_64& rng) {
 
 }  // namespace
 
-TEST_CASE("closest axis points agree with brute-force minimisation on 1.2e5 random pairs",
-          "[contact][segment_segment]") {
+TEST_CASE(
+    "segment_segment: closest axis points agree with brute-force minimisation on 1.2e5 random "
+    "pairs",
+    "[contact][segment_segment]") {
   std::mt19937_64 rng(20240611);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), length(0.0, 1.0), uniform(0.0, 1.0);
   const char* names[] = {"general",   "exactly parallel", "nearly parallel (1e-9..1e-3 rad)",
@@ -135,8 +137,10 @@ TEST_CASE("closest axis points agree with brute-force minimisation on 1.2e5 rand
   CHECK(checked == kinds * per_kind);
 }
 
-TEST_CASE("touching capsules: normal, overlap, chord and point are consistent and symmetric",
-          "[contact][segment_segment]") {
+TEST_CASE(
+    "segment_segment: touching capsules: normal, overlap, chord and point are consistent and "
+    "symmetric",
+    "[contact][segment_segment]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), uniform(0.0, 1.0);
   const double r = 1.2e-3;
@@ -187,7 +191,7 @@ TEST_CASE("touching capsules: normal, overlap, chord and point are consistent an
   }
 }
 
-TEST_CASE("axes that meet get a deterministic normal perpendicular to both",
+TEST_CASE("segment_segment: axes that meet get a deterministic normal perpendicular to both",
           "[contact][segment_segment]") {
   const double r = 1.0e-3, h = 3.0e-3;
   // Crossing through one point: distance 0, overlap r_a + r_b.
@@ -205,11 +209,12 @@ TEST_CASE("axes that meet get a deterministic normal perpendicular to both",
   const Capsule c{Vec3(0.1, 0.2, 0.3) + 0.5 * h * a.axis, a.axis, h, r};
   const ContactGeometry p = segment_segment(a, c);
   CHECK(std::abs(p.normal.dot(a.axis)) < 1e-15);
-  CHECK(p.overlap == Approx(2.0 * r).epsilon(1e-15));
-  CHECK(p.s == Approx(0.25).epsilon(1e-15));  // the middle of the overlap [-h/2, h] of a
+  // Coordinates ~0.3 m: the two axes coincide only to ~1e-16 m.
+  CHECK(p.overlap == Approx(2.0 * r).margin(1e-15));
+  CHECK(p.s == Approx(0.25).margin(1e-12));  // the middle of the overlap [-h/2, h] of a
 }
 
-TEST_CASE("zero-length segments are spheres", "[contact][segment_segment]") {
+TEST_CASE("segment_segment: zero-length segments are spheres", "[contact][segment_segment]") {
   const double ra = 1.2e-3, rb = 0.8e-3, delta = 3.0e-5;
   const Vec3 direction = Vec3(1, -2, 2).normalized();
   const Capsule a{Vec3(0.01, 0.02, 0.03), Vec3::UnitX(), 0.0, ra};
@@ -239,8 +244,10 @@ TEST_CASE("zero-length segments are spheres", "[contact][segment_segment]") {
   CHECK((e.normal - Vec3::UnitZ()).norm() < 1e-14);
 }
 
-TEST_CASE("parallel rods: the chord is the axis overlap plus the cap ends, centred on it",
-          "[contact][segment_segment]") {
+TEST_CASE(
+    "segment_segment: parallel rods: the chord is the axis overlap plus the cap ends, centred on "
+    "it",
+    "[contact][segment_segment]") {
   // Two parallel rods staggered along x, a's right end over b's middle part. Beyond a's end
   // only a's cap recedes: depth r_a + delta/2 - sqrt((r_a - delta/2)^2 + e^2) vanishes at
   // e = sqrt(2 r_a delta) exactly; likewise beyond b's left end. Between, the depth is delta.
@@ -277,8 +284,10 @@ TEST_CASE("parallel rods: the chord is the axis overlap plus the cap ends, centr
   CHECK(e.point.z() == Approx(0.5 * (2.0 * ra - delta)).margin(1e-15));
 }
 
-TEST_CASE("the contact point moves continuously as the crossing angle passes through zero",
-          "[contact][segment_segment]") {
+TEST_CASE(
+    "segment_segment: the contact point moves continuously as the crossing angle passes through "
+    "zero",
+    "[contact][segment_segment]") {
   // Rod b lies above rod a, offset sideways by y0 and along the axis by 0.3 r, and turns
   // about the common normal from theta = -1e-2 to +1e-2 rad. Its projection crosses a's axis
   // at x = -y0 cot(theta), far outside the rods, so the exact closest point P sits at one

@@ -70,12 +70,12 @@ TEST_CASE("a straight fiber translating and spinning about its axis stays stress
   report("rigid spin+translation: steps", static_cast<double>(steps));
   report("rigid spin+translation: max |F|/(k_n l_b)", worst.force);
   report("rigid spin+translation: max |T|/(k_n l_b^2)", worst.torque);
-  // Zero but for round-off: coordinates of ~0.05 m carry eps |x| ~ 1e-17 m per step,
-  // a random walk over ~3e4 steps to ~1e-15 m = 3e-13 l_b; orientations carry ~1e-16 rad
-  // per step. 1e-11 is ~30x the random-walk estimate; a genuine rigid-motion error (say
-  // a twist spring measured incrementally, or damping of the spin) would be O(1e-3) or more.
-  CHECK(worst.force < 1e-11);
-  CHECK(worst.torque < 1e-11);
+  // Zero but for round-off: coordinates of ~0.05 m carry eps |x| ~ 1e-17 m per step, a
+  // random walk over ~1e4 steps to ~1e-15 m = 3e-13 l_b; orientations carry ~1e-16 rad per
+  // step. Measured 3e-15 and 6e-16. 1e-12 is 300x that; a genuine rigid-motion error (a
+  // twist measured incrementally, damping of the spin) would be O(1e-3) or more.
+  CHECK(worst.force < 1e-12);
+  CHECK(worst.torque < 1e-12);
   const double time = sim.time();
   const Quat turn = quat_from_rotation_vector(spin * time * axis);
   double position_error = 0.0, angle_error = 0.0;
@@ -89,10 +89,10 @@ TEST_CASE("a straight fiber translating and spinning about its axis stays stress
   }
   report("rigid spin+translation: max position error (m)", position_error);
   report("rigid spin+translation: max orientation error (rad)", angle_error);
-  // Round-off of the position sums (n eps |x|, worst case ~1e-13 m) and of ~3e4 quaternion
-  // products over 150 rad (~1e-11 rad).
+  // Round-off of the position sums (n eps |x|, worst case ~1e-13 m; measured 1e-14 m) and
+  // of ~1e4 quaternion products over 150 rad (worst case ~1e-12 rad; measured 4e-13 rad).
   CHECK(position_error < 1e-12);
-  CHECK(angle_error < 1e-9);
+  CHECK(angle_error < 1e-11);
 }
 
 TEST_CASE("a curved as_given fiber moved rigidly stays stress-free", "[validation][rigid]") {
@@ -125,9 +125,9 @@ TEST_CASE("a curved as_given fiber moved rigidly stays stress-free", "[validatio
   report("rigid as_given: steps", static_cast<double>(steps));
   report("rigid as_given: max |F|/(k_n l_b)", worst.force);
   report("rigid as_given: max |T|/(k_n l_b^2)", worst.torque);
-  // Same round-off argument as for the spinning fiber.
-  CHECK(worst.force < 1e-11);
-  CHECK(worst.torque < 1e-11);
+  // Same round-off argument as for the spinning fiber (measured 1.2e-14 and 3e-15).
+  CHECK(worst.force < 1e-12);
+  CHECK(worst.torque < 1e-12);
   CHECK(sim.bond_energy() < 1e-20 * sim.kinetic_energy());
 }
 
@@ -135,12 +135,15 @@ TEST_CASE("a tumbling fiber carries the centripetal load and conserves momentum"
           "[validation][rigid]") {
   SingleThread one_thread;
   // 10 elements along x, tumbling at 100 rad/s about z through the centre, drifting at
-  // 0.2 m/s. Bond damping 0.3 removes the stretch transient (the unstretched start is not
-  // the rotating equilibrium) within a few axial periods (~20 us); the run is 10 ms.
+  // 0.2 m/s. The unstretched start is not the rotating equilibrium: the stretch oscillates
+  // about it, and bond damping removes that. Bond damping acts on relative velocities, so
+  // the slowest axial mode of the chain (free-free, omega ~ 0.31 sqrt(k/m) = 5e3 rad/s) is
+  // damped at only beta omega/omega_bond ~ 0.22 beta: with beta = 1 the transient decays
+  // as e^{-1100 t}, to 3e-10 in the 20 ms run (2 rad of tumbling).
   const double omega = 100.0;
   SceneMaterial m;
-  m.bond_damping = 0.3;
-  const double duration = 0.01;
+  m.bond_damping = 1.0;
+  const double duration = 0.02;
   const std::string text = scene_header(m, duration, 0.0) +
                            "    - start: [0, 0, 0]\n      end: [0.041, 0, 0]\n"
                            "      diameter: 1.0e-3\n      elements: 10\n"
@@ -172,7 +175,8 @@ TEST_CASE("a tumbling fiber carries the centripetal load and conserves momentum"
   report("tumbling: |Delta L| / (sum m r^2 omega)", angular_drift / spin_scale);
   // Bond forces cancel in pairs and act with their rho x F torques at one point, and the
   // integrator's kick and drift each conserve P and L exactly: only round-off, a few eps
-  // per step over ~6e3 steps (random walk ~1e-14). 1e-12 rejects any non-conserving term.
+  // per step over ~1e4 steps (random walk ~1e-14; measured 2e-14 and 4e-15). 1e-12 rejects any
+  // non-conserving term.
   CHECK(momentum_drift < 1e-12 * p0.norm());
   CHECK(angular_drift < 1e-12 * spin_scale);
 
@@ -189,9 +193,13 @@ TEST_CASE("a tumbling fiber carries the centripetal load and conserves momentum"
     INFO("bond " << b);
     report("tumbling: bond " + std::to_string(b) + " axial force / centripetal load - 1",
            sim.bonds().axial_force[b] / load - 1.0);
-    // The damped transient has decayed to ~e^{-20}; Coriolis coupling of the residual
-    // stretch rate and the angular acceleration from the growing inertia are of order
-    // (omega/omega_axial)^2 ~ 1e-3 of the load. 1e-3 relative.
+    // A stretched chain rotating rigidly is an exact steady state, and the balance uses the
+    // current positions and rate. What remains is the bending libration that the Coriolis
+    // forces of the stretch transient excite (the outward speed ~ omega * stretch, stretch/
+    // length ~ (omega/omega_axial)^2 ~ 4e-4): it is hardly damped (bending modes are slow for
+    // the bond dampers) and makes the orbital rate differ from the spin rate by ~1e-5 to
+    // 1e-4 (measured +5e-5 to +8e-5). 1e-3 relative; a wrong mass, a force not at the bond
+    // centre or a missing rho x F torque would be O(h/L) ~ 10 %.
     CHECK(sim.bonds().axial_force[b] == Approx(load).epsilon(1e-3));
   }
 }

@@ -1,0 +1,80 @@
+#include "boundary/triaxial_box.h"
+
+#include <algorithm>
+
+namespace fiberdem {
+
+std::vector<Wall> make_box_walls(const Vec3& lo, const Vec3& hi) {
+  std::vector<Wall> w(6);
+  w[static_cast<int>(BoxWall::bottom)].plane = {lo, Vec3::UnitZ()};
+  w[static_cast<int>(BoxWall::top)].plane = {Vec3(lo.x(), lo.y(), hi.z()), -Vec3::UnitZ()};
+  w[static_cast<int>(BoxWall::x_min)].plane = {lo, Vec3::UnitX()};
+  w[static_cast<int>(BoxWall::x_max)].plane = {Vec3(hi.x(), lo.y(), lo.z()), -Vec3::UnitX()};
+  w[static_cast<int>(BoxWall::y_min)].plane = {lo, Vec3::UnitY()};
+  w[static_cast<int>(BoxWall::y_max)].plane = {Vec3(lo.x(), hi.y(), lo.z()), -Vec3::UnitY()};
+  return w;
+}
+
+TriaxialBox::TriaxialBox(std::vector<Wall>& walls) : walls_(walls) {
+  if (walls_.size() != 6) throw std::invalid_argument("a triaxial box has six walls");
+  control_.fill(WallControl::servo);
+  control_[static_cast<int>(BoxWall::bottom)] = WallControl::fixed;
+}
+
+Vec3 TriaxialBox::size() const {
+  return Vec3(wall(BoxWall::x_max).plane.point.x() - wall(BoxWall::x_min).plane.point.x(),
+              wall(BoxWall::y_max).plane.point.y() - wall(BoxWall::y_min).plane.point.y(),
+              wall(BoxWall::top).plane.point.z() - wall(BoxWall::bottom).plane.point.z());
+}
+
+double TriaxialBox::area(BoxWall w) const {
+  const Vec3 s = size();
+  switch (w) {
+    case BoxWall::bottom:
+    case BoxWall::top:
+      return s.x() * s.y();
+    case BoxWall::x_min:
+    case BoxWall::x_max:
+      return s.y() * s.z();
+    default:
+      return s.x() * s.z();
+  }
+}
+
+double TriaxialBox::normal_force(BoxWall w) const {
+  const Wall& wl = wall(w);
+  return -wl.force.dot(wl.plane.normal);  // elements push against the inward normal
+}
+
+double TriaxialBox::lateral_stress() const {
+  double sum = 0.0;
+  for (BoxWall w : kLateralWalls) sum += stress(w);
+  return 0.25 * sum;
+}
+
+void TriaxialBox::update_velocities(const ServoParams& servo, double dt) {
+  for (int k = 0; k < 6; ++k) {
+    Wall& wl = walls_[k];
+    const BoxWall w = static_cast<BoxWall>(k);
+    double outward = 0.0;
+    switch (control_[k]) {
+      case WallControl::fixed:
+        outward = 0.0;
+        break;
+      case WallControl::prescribed:
+        outward = -prescribed_[k];
+        break;
+      case WallControl::servo: {
+        const double error = normal_force(w) - servo.pressure * area(w);
+        outward = wl.normal_stiffness > 0.0
+                      ? servo.gain * error / (wl.normal_stiffness * dt)
+                      : -servo.max_speed;
+        outward = std::clamp(outward, -servo.max_speed, servo.max_speed);
+        break;
+      }
+    }
+    wl.velocity = -outward * wl.plane.normal;
+  }
+}
+
+}  // namespace fiberdem

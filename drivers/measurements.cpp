@@ -1,0 +1,114 @@
+#include "drivers/measurements.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace fiberdem {
+
+double solid_volume(const ElementStore& s) {
+  const double pi = std::numbers::pi;
+  double v = 0.0;
+  for (std::size_t f = 0; f < s.fiber_count(); ++f) {
+    const std::size_t first = s.first[f];
+    const double r = s.radius[first];
+    double axis = 0.0;
+    for (std::size_t i = first; i < s.first[f + 1]; ++i) axis += 2.0 * s.half_length[i];
+    v += pi * r * r * axis + 4.0 / 3.0 * pi * r * r * r;
+  }
+  return v;
+}
+
+std::size_t interfiber_contacts(const Simulation& sim) {
+  const auto& pairs = sim.neighbors().pairs();
+  const auto& active = sim.contacts().active();
+  const auto& fiber = sim.elements().fiber;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k] && fiber[pairs[k].i] != fiber[pairs[k].j]) ++n;
+  return n;
+}
+
+double coordination(const Simulation& sim) {
+  const std::size_t n = sim.elements().size();
+  return n ? 2.0 * static_cast<double>(interfiber_contacts(sim)) / static_cast<double>(n) : 0.0;
+}
+
+double unbalanced_force_ratio(const Simulation& sim) {
+  const ElementStore& s = sim.elements();
+  double net = 0.0;
+  std::size_t free = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.fixed[i]) continue;
+    net += s.force[i].norm();
+    ++free;
+  }
+  double contact = 0.0;
+  std::size_t contacts = 0;
+  const auto& active = sim.contacts().active();
+  const auto& f = sim.contacts().force_on_first();
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k]) {
+      contact += f[k].norm();
+      ++contacts;
+    }
+  for (double fn : sim.wall_contacts().normal_forces()) {
+    contact += fn;
+    ++contacts;
+  }
+  if (contacts == 0 || free == 0 || contact == 0.0) return 0.0;
+  return (net / static_cast<double>(free)) / (contact / static_cast<double>(contacts));
+}
+
+Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
+  Eigen::Matrix3d phi = Eigen::Matrix3d::Zero();
+  const auto& active = sim.contacts().active();
+  const auto& g = sim.contacts().geometry();
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k]) {
+      phi += g[k].normal * g[k].normal.transpose();
+      ++n;
+    }
+  return n ? Eigen::Matrix3d(phi / static_cast<double>(n)) : phi;
+}
+
+std::vector<double> contact_normal_forces(const Simulation& sim) {
+  std::vector<double> out;
+  const auto& active = sim.contacts().active();
+  const auto& fn = sim.contacts().normal_force();
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k]) out.push_back(fn[k]);
+  return out;
+}
+
+std::vector<double> normalized_bond_forces(const Simulation& sim) {
+  const ElementStore& s = sim.elements();
+  const BondStore& b = sim.bonds();
+  const double e = sim.config().material.youngs_modulus;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!b.active[i]) continue;
+    const double r = 0.5 * (s.radius[i] + s.radius[i + 1]);
+    out.push_back(b.axial_force[i] / (e * std::numbers::pi * r * r));
+  }
+  return out;
+}
+
+std::vector<double> fiber_polyline_points(const ElementStore& s) {
+  std::vector<double> out;
+  out.reserve(3 * (s.size() + s.fiber_count()));
+  auto push = [&](const Vec3& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); };
+  for (std::size_t f = 0; f < s.fiber_count(); ++f) {
+    const std::size_t first = s.first[f], last = s.first[f + 1];
+    auto end_point = [&](std::size_t i, double sign) {
+      return Vec3(s.position[i] + sign * s.half_length[i] * body_axis(s.orientation[i]));
+    };
+    push(end_point(first, -1.0));
+    for (std::size_t i = first; i + 1 < last; ++i)
+      push(0.5 * (end_point(i, 1.0) + end_point(i + 1, -1.0)));
+    push(end_point(last - 1, 1.0));
+  }
+  return out;
+}
+
+}  // namespace fiberdem

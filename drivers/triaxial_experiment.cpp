@@ -1,0 +1,269 @@
+#include "drivers/triaxial_experiment.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "boundary/triaxial_box.h"
+#include "drivers/measurements.h"
+#include "drivers/packing_generator.h"
+#include "drivers/progress.h"
+#include "drivers/run_error.h"
+#include "drivers/simulation.h"
+#include "fiberdem_version.h"
+#include "io/config_error.h"
+#include "io/result_writer.h"
+
+namespace fiberdem {
+
+double default_servo_max_speed(double box_side) { return box_side; }
+
+namespace {
+
+constexpr BoxWall kServoWalls[] = {BoxWall::top, BoxWall::x_min, BoxWall::x_max, BoxWall::y_min,
+                                   BoxWall::y_max};
+
+bool state_is_finite(const ElementStore& s) {
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!s.position[i].allFinite() || !s.velocity[i].allFinite()) return false;
+  return true;
+}
+
+// Largest relative deviation of the servo walls' stresses from the target.
+double servo_stress_error(const TriaxialBox& box, double p, bool include_top) {
+  double worst = 0.0;
+  for (BoxWall w : kServoWalls) {
+    if (w == BoxWall::top && !include_top) continue;
+    worst = std::max(worst, std::abs(box.stress(w) - p) / p);
+  }
+  return worst;
+}
+
+}  // namespace
+
+RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunOptions& options) {
+  RunSummary summary;
+  summary.threads = resolve_threads(options.threads, config_in.threads);
+  omp_set_num_threads(summary.threads);
+  const TriaxialConfig& tx = config_in.triaxial;
+  const double p = tx.confining_pressure;
+
+  // 1. The packing (bad input when random placement cannot reach the fraction).
+  Packing packing;
+  try {
+    packing = generate_packing(packing_spec(config_in));
+  } catch (const PackingError& e) {
+    throw ConfigError(config_in.source_file, "triaxial.initial_solid_fraction",
+                      fmt::format("{}", tx.initial_solid_fraction), e.what());
+  }
+  const double side = packing.box_side;
+  const double max_speed = tx.servo_max_speed ? *tx.servo_max_speed : default_servo_max_speed(side);
+  ExperimentConfig config = config_in;
+  if (!config.numerics.impact_speed) config.numerics.impact_speed = max_speed;
+
+  SimulationSetup setup;
+  setup.elements = std::move(packing.elements);
+  setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
+  Simulation sim(config, std::move(setup));
+  TriaxialBox box(sim.walls());
+  const ServoParams servo{p, tx.servo_gain, max_speed};
+  const double dt = sim.time_step();
+  const double fiber_volume = solid_volume(sim.elements());
+  const double d = 2.0 * sim.elements().radius[0];
+  const double inertial_number = tx.compression_strain_rate * d * std::sqrt(config.material.density / p);
+
+  // 2. The result file.
+  const std::string dir =
+      options.output_directory.empty() ? config.output.directory : options.output_directory;
+  std::filesystem::create_directories(dir);
+  summary.result_path = (std::filesystem::path(dir) / (config.name + ".h5")).string();
+  Provenance prov;
+  prov.version = FIBERDEM_VERSION;
+  prov.git_hash = FIBERDEM_GIT_HASH;
+  prov.seed = config.seed;
+  prov.threads = summary.threads;
+  prov.time_step = dt;
+  prov.elements = sim.elements().size();
+  prov.started = utc_timestamp();
+  ResultWriter out(summary.result_path, config.yaml, prov);
+  out.write_topology(sim.elements());
+  out.write_attribute("/provenance", "inertial_number", inertial_number);
+  out.write_attribute("/provenance", "initial_box_side", side);
+  out.write_attribute("/provenance", "servo_max_speed", max_speed);
+
+  spdlog::info("triaxial '{}': {} fibers x {} elements, box {:.4g} m, initial solid fraction {:.4g}",
+               config.name, sim.elements().fiber_count(),
+               sim.elements().size() / std::max<std::size_t>(1, sim.elements().fiber_count()), side,
+               fiber_volume / box.volume());
+  spdlog::info("time step {:.4g} s (set by {}), confining pressure {:.4g} Pa, gravity {}", dt,
+               sim.time_step_choice().set_by, p,
+               config.gravity.norm() > 0 ? fmt::format("[{}, {}, {}] m/s^2", config.gravity.x(),
+                                                       config.gravity.y(), config.gravity.z())
+                                         : std::string("off"));
+  spdlog::info("inertial number I = {:.3g} (quasi-static needs I <~ 1e-3)", inertial_number);
+  if (inertial_number > 1e-3)
+    spdlog::warn("I = {:.3g} > 1e-3: the compression may not be quasi-static; lower "
+                 "triaxial.compression_strain_rate", inertial_number);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& status) {
+    summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary.steps = sim.steps_done();
+    prov.steps = summary.steps;
+    prov.wall_seconds = summary.wall_seconds;
+    prov.finished = utc_timestamp();
+    prov.status = status;
+    out.write_provenance(prov);
+  };
+  auto fail = [&](const std::string& why) {
+    finish("failed: " + why);
+    throw RunError(why);
+  };
+  auto thermo = [&](const char* phase, double strain) {
+    const Vec3 size = box.size();
+    spdlog::info("{:>9} step {:>9} t {:.5f} s  strain {:.4f}  s_axial {:.4g} Pa  s_lat {:.4g} Pa  "
+                 "phi {:.4f}  Z {:.3f}  KE {:.3e} J  ufr {:.3e}",
+                 phase, sim.steps_done(), sim.time(), strain, box.stress(BoxWall::top),
+                 box.lateral_stress(), fiber_volume / size.prod(), coordination(sim),
+                 sim.kinetic_energy(), unbalanced_force_ratio(sim));
+  };
+
+  // 3. Preparation: five servo walls at p, bottom fixed, until at rest.
+  sim.set_global_damping(tx.preparation_damping);
+  Progress progress(options.quiet);
+  const std::uint64_t check_every = 100;
+  const int hold_checks = 10;  // criteria must hold over 10 consecutive checks (1000 steps)
+  int held = 0;
+  const std::uint64_t max_prep_steps = steps_for(tx.preparation_max_time, dt);
+  while (true) {
+    box.update_velocities(servo, dt);
+    sim.step();
+    const std::uint64_t k = sim.steps_done();
+    if (k % check_every != 0) continue;
+    if (!state_is_finite(sim.elements()))
+      fail(fmt::format("the state became non-finite during preparation at t = {:.6g} s: lower "
+                       "numerics.time_step_safety", sim.time()));
+    const double stress_error = servo_stress_error(box, p, true);
+    const double ufr = unbalanced_force_ratio(sim);
+    const bool at_rest = stress_error < tx.preparation_tolerance && ufr < tx.preparation_force_ratio;
+    held = at_rest ? held + 1 : 0;
+    if (k % (10 * check_every) == 0) {
+      out.append_scalar("/preparation/time", sim.time());
+      out.append_scalar("/preparation/stress_axial", box.stress(BoxWall::top));
+      out.append_scalar("/preparation/stress_lateral", box.lateral_stress());
+      out.append_scalar("/preparation/solid_fraction", fiber_volume / box.volume());
+      out.append_scalar("/preparation/kinetic_energy", sim.kinetic_energy());
+      out.append_scalar("/preparation/unbalanced_force", ufr);
+      out.flush();
+    }
+    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0) thermo("preparing", 0.0);
+    progress.update(std::min(1.0, static_cast<double>(k) / max_prep_steps), k,
+                    fmt::format("preparing  phi {:.3f}  stress err {:.1f}%  ufr {:.2e}",
+                                fiber_volume / box.volume(), 100 * stress_error, ufr));
+    if (held >= hold_checks) break;
+    if (k >= max_prep_steps)
+      fail(fmt::format("preparation did not come to rest within triaxial.preparation_max_time = {} "
+                       "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
+                       "{:.3g} (need {:.3g}); raise preparation_max_time or set "
+                       "triaxial.preparation_damping",
+                       tx.preparation_max_time, 100 * stress_error, 100 * tx.preparation_tolerance,
+                       ufr, tx.preparation_force_ratio));
+  }
+  thermo("prepared", 0.0);
+  const double h0 = box.size().z();
+  const double prep_time = sim.time();
+  out.write_attribute("/provenance", "preparation_time", prep_time);
+  out.write_attribute("/provenance", "initial_height", h0);
+  spdlog::info("prepared in {:.4g} s simulated: H0 = {:.4g} m, solid fraction {:.4f}", prep_time, h0,
+               fiber_volume / box.volume());
+
+  // 4. Compression: top wall at rate * H0 downwards, lateral walls keep p.
+  sim.set_global_damping(config.global_damping);
+  box.set_control(BoxWall::top, WallControl::prescribed);
+  box.set_prescribed_speed(BoxWall::top, tx.compression_strain_rate * h0);
+  const double strain_per_step = tx.compression_strain_rate * dt;
+  const std::uint64_t total = steps_for(tx.final_strain / tx.compression_strain_rate, dt);
+  const std::uint64_t sample_every = std::max<std::uint64_t>(1, steps_for(config.output.sample_strain, strain_per_step));
+  const std::uint64_t snapshot_every =
+      config.output.snapshot_strain > 0 ? steps_for(config.output.snapshot_strain, strain_per_step) : 0;
+  std::size_t next_bond_sample = 0;
+  int snapshots = 0;
+
+  auto strain_now = [&] { return (h0 - box.size().z()) / h0; };
+  auto sample = [&](double strain) {
+    out.append_scalar("time", sim.time() - prep_time);
+    out.append_scalar("strain", strain);
+    out.append_scalar("stress_axial", box.stress(BoxWall::top));
+    out.append_scalar("stress_lateral", box.lateral_stress());
+    out.append_scalar("solid_fraction", fiber_volume / box.volume());
+    out.append_scalar("coordination", coordination(sim));
+    out.append_scalar("kinetic_energy", sim.kinetic_energy());
+    out.append_scalar("unbalanced_force", unbalanced_force_ratio(sim));
+    std::vector<double> walls(6);
+    for (int w = 0; w < 6; ++w) walls[w] = box.stress(static_cast<BoxWall>(w));
+    out.append_row("wall_stress", walls, {6});
+    const Vec3 size = box.size();
+    out.append_row("box_size", {size.x(), size.y(), size.z()}, {3});
+    const Eigen::Matrix3d fabric = fabric_tensor(sim);
+    out.append_row("fabric", std::vector<double>(fabric.data(), fabric.data() + 9), {3, 3});
+    out.flush();
+  };
+  auto snapshot = [&](double strain) {
+    out.write_snapshot(snapshots, sim.elements(), sim.time() - prep_time, strain);
+    const std::vector<double> points = fiber_polyline_points(sim.elements());
+    const std::string g = "/snapshots/" + std::to_string(snapshots);
+    out.write_dataset(g + "/fiber_points", points, {points.size() / 3, 3});
+    const Vec3 lo(box.wall(BoxWall::x_min).plane.point.x(), box.wall(BoxWall::y_min).plane.point.y(),
+                  box.wall(BoxWall::bottom).plane.point.z());
+    const Vec3 hi = lo + box.size();
+    out.write_dataset(g + "/box", {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()}, {2, 3});
+    ++snapshots;
+  };
+  auto bond_sample = [&](double strain) {
+    const std::string g = "/bond_forces/" + std::to_string(next_bond_sample);
+    const std::vector<double> fb = normalized_bond_forces(sim);
+    out.write_dataset(g + "/axial_normalized", fb, {fb.size()});
+    out.write_attribute(g, "strain", strain);
+    const std::string c = "/contact_forces/" + std::to_string(next_bond_sample);
+    const std::vector<double> fc = contact_normal_forces(sim);
+    out.write_dataset(c + "/normal", fc, {fc.size()});
+    out.write_attribute(c, "strain", strain);
+    ++next_bond_sample;
+  };
+
+  sample(0.0);
+  if (snapshot_every) snapshot(0.0);
+  for (std::uint64_t k = 1; k <= total; ++k) {
+    box.update_velocities(servo, dt);
+    sim.step();
+    const double strain = strain_now();
+    if (k % sample_every == 0 || k == total) {
+      if (!state_is_finite(sim.elements()))
+        fail(fmt::format("the state became non-finite at strain {:.4g}: lower "
+                         "numerics.time_step_safety", strain));
+      sample(strain);
+      progress.update(static_cast<double>(k) / total, sim.steps_done(),
+                      fmt::format("compressing  strain {:.4f}  s_axial {:.4g}  s_lat {:.4g}", strain,
+                                  box.stress(BoxWall::top), box.lateral_stress()));
+    }
+    while (next_bond_sample < config.output.bond_force_strains.size() &&
+           strain >= config.output.bond_force_strains[next_bond_sample] * (1.0 - 1e-9))
+      bond_sample(strain);
+    if (snapshot_every && k % snapshot_every == 0) snapshot(strain);
+    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0) thermo("compressing", strain);
+  }
+  thermo("done", strain_now());
+  out.write_final_state(sim.elements());
+  finish("completed");
+  progress.finish(summary.steps, fmt::format("strain {:.4f}", strain_now()));
+  spdlog::info("wrote {} ({}, {:.3g} element-steps/s)", summary.result_path,
+               format_duration(summary.wall_seconds),
+               summary.wall_seconds > 0 ? static_cast<double>(summary.steps) * sim.elements().size() / summary.wall_seconds : 0.0);
+  return summary;
+}
+
+}  // namespace fiberdem
