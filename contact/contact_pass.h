@@ -72,6 +72,12 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
+    // Bounding spheres apart: no contact, skip the full geometry (most listed pairs).
+    const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
+    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
+      geometry_[k].touching = false;
+      continue;
+    }
     geometry_[k] = segment_segment(element_capsule(s, a), element_capsule(s, b));
   }
   find_active(s, list);

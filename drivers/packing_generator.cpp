@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -88,14 +89,22 @@ class CentreGrid {
   }
 
   /// True when f(fiber) is true for some fiber in the 27 cells around x (stops there).
+  /// The own cell comes first: it holds the likeliest overlaps, and near jamming almost
+  /// every attempt ends at its first overlap.
   template <class F>
   bool any_near(const Vec3& x, F&& f) const {
     const int cx = cell(x.x()), cy = cell(x.y()), cz = cell(x.z());
+    const std::size_t own = index(cx, cy, cz);
+    for (const PlacedFiber& other : cells_[own])
+      if (f(other)) return true;
     for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, n_ - 1); ++ix)
       for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, n_ - 1); ++iy)
-        for (int iz = std::max(cz - 1, 0); iz <= std::min(cz + 1, n_ - 1); ++iz)
-          for (const PlacedFiber& other : cells_[index(ix, iy, iz)])
+        for (int iz = std::max(cz - 1, 0); iz <= std::min(cz + 1, n_ - 1); ++iz) {
+          const std::size_t c = index(ix, iy, iz);
+          if (c == own) continue;
+          for (const PlacedFiber& other : cells_[c])
             if (f(other)) return true;
+        }
     return false;
   }
 
@@ -111,6 +120,12 @@ class CentreGrid {
   double inv_edge_ = 1.0;
   std::vector<std::vector<PlacedFiber>> cells_;
 };
+
+/// Fit of the measured jamming fractions (docs/packing.md: AR 1 to 25, 10^5 attempts per
+/// fiber, cubes 20 to 75 d wide), within 0.01 of each.
+double typical_jamming_fraction(double aspect_ratio) {
+  return 4.5 / (aspect_ratio + 12.0);
+}
 
 std::string fixed4(double x) {
   return fmt::format("{:.4g}", x);
@@ -134,6 +149,7 @@ void validate(const PackingSpec& s) {
   if (!(s.density > 0.0) || !std::isfinite(s.density))
     fail("material.density must be > 0 (got " + fixed4(s.density) + ")");
   if (s.max_attempts_per_fiber < 1) fail("max_attempts_per_fiber must be >= 1");
+  if (s.centres_per_direction < 1) fail("centres_per_direction must be >= 1");
 }
 
 /// Axis length of the whole fiber, tip-to-tip length minus the two cap radii (0 = sphere).
@@ -232,22 +248,32 @@ Packing generate_packing(const PackingSpec& spec) {
   for (std::size_t f = 0; f < count; ++f) {
     bool placed = false;
     std::uint64_t misfits = 0;  // attempts whose direction does not fit in the cube at all
+    // The direction is kept for several centre attempts. Redrawing it after every overlap
+    // would favour the directions that find room more easily (near the walls, those
+    // parallel to a face: at the paper's case E|a_z| came out 0.493 instead of 1/2, 6
+    // standard errors off over 40 packings). With a fixed direction the accepted ones are
+    // uniform unless a direction fails centres_per_direction times, i.e. only near jamming.
+    Vec3 a = Vec3::Zero(), lo = Vec3::Zero(), hi = Vec3::Zero();
+    std::uint64_t centres_left = 0;  // centre attempts left for the current direction
     for (std::uint64_t attempt = 0; attempt < spec.max_attempts_per_fiber && !placed; ++attempt) {
       ++packing.attempts;
-      const Vec3 a = uniform_direction(rng);
-      // Centre range along each axis that keeps both axis ends within the margins.
-      Vec3 lo, hi;
-      bool fits = true;
-      for (int k = 0; k < 3; ++k) {
-        const double half_extent = h * std::abs(a[k]);
-        lo[k] = margin + half_extent;
-        hi[k] = side - margin - half_extent;
-        fits = fits && lo[k] <= hi[k];
+      if (centres_left == 0) {
+        a = uniform_direction(rng);
+        // Centre range along each axis that keeps both axis ends within the margins.
+        bool fits = true;
+        for (int k = 0; k < 3; ++k) {
+          const double half_extent = h * std::abs(a[k]);
+          lo[k] = margin + half_extent;
+          hi[k] = side - margin - half_extent;
+          fits = fits && lo[k] <= hi[k];
+        }
+        if (!fits) {
+          ++misfits;
+          continue;
+        }
+        centres_left = spec.centres_per_direction;
       }
-      if (!fits) {
-        ++misfits;
-        continue;
-      }
+      --centres_left;
       Vec3 c;
       for (int k = 0; k < 3; ++k)
         c[k] = lo[k] + uniform01(rng) * (hi[k] - lo[k]);
@@ -274,14 +300,25 @@ Packing generate_packing(const PackingSpec& spec) {
           "(requested {})",
           fixed4(tip_to_tip), fixed4(side), f, count, fixed4(reached), spec.max_attempts_per_fiber,
           fixed4(spec.solid_fraction)));
+    // A cube narrower than a fiber jams early whatever the fraction: say so.
+    const std::string confined =
+        tip_to_tip > side
+            ? fmt::format(
+                  " The fibers ({} m) are longer than the cube side ({} m), which leaves "
+                  "them few directions: more fibers (fibers.count or fibers.total_mass) "
+                  "make the cube larger.",
+                  fixed4(tip_to_tip), fixed4(side))
+            : std::string();
     throw PackingError(fmt::format(
         "fiber packing: triaxial.initial_solid_fraction {} cannot be reached: placed {} of {} "
         "fibers (solid fraction {}) before fiber {} found no free place in {} attempts. Random "
-        "placement of straight fibers of aspect ratio {} jams near this fraction (see "
-        "docs/packing.md); use a lower triaxial.initial_solid_fraction (the preparation "
-        "compresses the packing to the confining pressure anyway)",
+        "placement of straight fibers of aspect ratio {} jams near this fraction (typically "
+        "about {} in a cube a few fibers wide, docs/packing.md); use a lower "
+        "triaxial.initial_solid_fraction (the preparation compresses the packing to the "
+        "confining pressure anyway).{}",
         fixed4(spec.solid_fraction), f, count, fixed4(reached), f + 1, spec.max_attempts_per_fiber,
-        fixed4(spec.aspect_ratio)));
+        fixed4(spec.aspect_ratio),
+        fmt::format("{:.2f}", typical_jamming_fraction(spec.aspect_ratio)), confined));
   }
 
   // Tips at c -+ (L/2) a: the builder puts the axis ends at c -+ h a and the elements on it.

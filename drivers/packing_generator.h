@@ -2,10 +2,11 @@
 // fibers at random positions and isotropic orientations, without overlap, inside the cube
 // [0, L]^3 whose side gives the requested initial solid fraction.
 //
-// Random sequential addition: fibers are placed one after the other. An attempt draws a
-// direction uniformly on the sphere, then a centre uniformly among the centres that keep
-// the whole capsule hull inside the cube, and is rejected when the fiber comes closer than
-// the clearance to a fiber already placed. Fibers are never moved once placed, so the
+// Random sequential addition: fibers are placed one after the other. For each fiber a
+// direction is drawn uniformly on the sphere, then centres uniformly among those that keep
+// the whole capsule hull inside the cube; a centre is rejected when the fiber comes closer
+// than the clearance to a fiber already placed (after centres_per_direction rejections a
+// new direction is drawn). Fibers are never moved once placed, so the
 // method jams: above a fraction that falls with the aspect ratio no free place is left
 // (docs/packing.md gives the measured figures). The draws come from a seeded
 // std::mt19937_64 mapped to [0, 1) by hand, so a seed gives the same packing bit for bit
@@ -34,6 +35,9 @@ struct PackingSpec {
   std::uint64_t seed = 1;
   /// Placement attempts allowed for one fiber before the packing is declared jammed.
   std::uint64_t max_attempts_per_fiber = 100000;
+  /// Centre attempts made with one direction before a new one is drawn (1 = a new direction
+  /// every attempt, which biases the accepted directions towards those that fit more easily).
+  std::uint64_t centres_per_direction = 1000;
 };
 
 struct Packing {

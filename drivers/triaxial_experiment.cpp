@@ -17,6 +17,7 @@
 #include "fiberdem_version.h"
 #include "io/config_error.h"
 #include "io/result_writer.h"
+#include "io/xdmf_writer.h"
 
 namespace fiberdem {
 
@@ -94,6 +95,23 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   out.write_attribute("/provenance", "inertial_number", inertial_number);
   out.write_attribute("/provenance", "initial_box_side", side);
   out.write_attribute("/provenance", "servo_max_speed", max_speed);
+  // Static parts of the ParaView view: polyline connectivity, radius per point, box faces.
+  const std::size_t fibers = sim.elements().fiber_count();
+  const std::size_t per_fiber = sim.elements().size() / fibers + 1;
+  {
+    std::vector<std::int64_t> connectivity(fibers * per_fiber);
+    for (std::size_t k = 0; k < connectivity.size(); ++k) connectivity[k] = static_cast<std::int64_t>(k);
+    out.write_int_dataset("/fibers/polyline_connectivity", connectivity, {fibers, per_fiber});
+    out.write_dataset("/fibers/point_radius",
+                      std::vector<double>(fibers * per_fiber, sim.elements().radius[0]),
+                      {fibers * per_fiber});
+    out.write_int_dataset("/fibers/box_faces",
+                          {0, 1, 3, 2, 4, 5, 7, 6, 0, 2, 6, 4, 1, 3, 7, 5, 0, 1, 5, 4, 2, 3, 7, 6},
+                          {6, 4});
+  }
+  const std::string xdmf_path =
+      (std::filesystem::path(dir) / (config.name + ".xdmf")).string();
+  std::vector<XdmfSnapshot> xdmf_snapshots;
 
   spdlog::info("triaxial '{}': {} fibers x {} elements, box {:.4g} m, initial solid fraction {:.4g}",
                config.name, sim.elements().fiber_count(),
@@ -221,6 +239,15 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
                   box.wall(BoxWall::bottom).plane.point.z());
     const Vec3 hi = lo + box.size();
     out.write_dataset(g + "/box", {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()}, {2, 3});
+    std::vector<double> corners;
+    for (int c = 0; c < 8; ++c)
+      corners.insert(corners.end(), {c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                                     c & 4 ? hi.z() : lo.z()});
+    out.write_dataset(g + "/box_corners", corners, {8, 3});
+    out.flush();
+    xdmf_snapshots.push_back({snapshots, sim.time() - prep_time, strain});
+    write_xdmf(xdmf_path, std::filesystem::path(summary.result_path).filename().string(),
+               xdmf_snapshots, fibers, per_fiber, "/fibers/point_radius");
     ++snapshots;
   };
   auto bond_sample = [&](double strain) {

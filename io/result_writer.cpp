@@ -112,6 +112,11 @@ void ResultWriter::write_dataset(const std::string& path, const std::vector<doub
   file_.write_dataset(path, data, dims);
 }
 
+void ResultWriter::write_int_dataset(const std::string& path, const std::vector<std::int64_t>& data,
+                                     const h5::Dims& dims) {
+  file_.write_dataset(path, data, dims);
+}
+
 void ResultWriter::write_final_state(const ElementStore& s) {
   const std::size_t n = s.size();
   std::vector<double> x, q, v(3 * n), w(3 * n);

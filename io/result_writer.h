@@ -56,6 +56,8 @@ class ResultWriter {
   void write_final_state(const ElementStore& store);
   /// Writes any extra dataset (e.g. /final/bond_axial_force).
   void write_dataset(const std::string& path, const std::vector<double>& data, const h5::Dims& dims);
+  void write_int_dataset(const std::string& path, const std::vector<std::int64_t>& data,
+                         const h5::Dims& dims);
 
   /// Rewrites /provenance with the closing fields and flushes.
   void write_provenance(const Provenance& p);

@@ -3,6 +3,7 @@
 
 scene results: kinetic and bond energy against time and, when positions were sampled,
 the trajectory of the last element of every fiber (the displacement from its start).
+triaxial results: the Figure-1-style panels of tools/plot_triaxial.py.
 
 usage: tools/plot_result.py RESULT.h5 [-o FIGURE.png]
 """
@@ -64,6 +65,13 @@ def main():
         sys.stderr.write("plot_result: cannot open {}: {}\n".format(a.result, e))
         return 2
     with f:
+        if "timeseries/stress_axial" in f:
+            import plot_triaxial
+            f.close()
+            code = plot_triaxial.draw([a.result], out)
+            if code == 0:
+                print(out)
+            return code
         if "timeseries" not in f:
             sys.stderr.write("plot_result: {} has no /timeseries\n".format(a.result))
             return 2

@@ -9,14 +9,22 @@
 // 2. overlap delta = r_i + r_j - |Q - P|, normal n = (Q - P)/|Q - P|. When the axes
 //    meet (|Q - P| < 1e-9 (r_i + r_j)) n is taken normal to both axes (for parallel
 //    axes: normal to the axis by a fixed rule), with its sign fixed deterministically.
-// 3. Provisional contact point x0 = P + (r_i - delta/2) n. Through it, along the
-//    direction of weakest relative curvature m (see relative_curvature.h), the chord
-//    {x0 + lambda m : depth in i + depth in j > 0} is found; its length is line_length
-//    and its middle is the contact point. For crossing cylinders the chord is centred
-//    on x0 (the point does not move); for parallel ones it spans the overlap of the
-//    axes, so the point sits in the middle of the contact line, and as the crossing
-//    angle passes through zero (where P jumps from one end to the other) the point moves
-//    continuously, over an angle range set by the overlap itself.
+// 3. Provisional contact point x0 = P + (r_i - delta/2) n (physics.md's x_c). Through it,
+//    along the direction m of weakest relative curvature (relative_curvature.h), the
+//    chord {x0 + lambda m : depth in i + depth in j > 0} is found (depth = r - distance
+//    to the axis segment; the sum is concave in lambda and largest, = delta, at x0). Its
+//    length is line_length, the integral of the depth along it line_depth_integral, and
+//    its depth-weighted centre is the contact point. For crossing cylinders the chord is
+//    centred on x0 (the point does not move); for parallel ones it spans the overlap of
+//    the axes, so the point is the middle of the contact line; for slightly tilted ones it
+//    moves towards the deeper end. As the crossing angle passes through zero (where P jumps
+//    from one end of the overlap to the other) the point moves continuously.
+//    Cost: a crossing inside both cylinders (the common case) is solved in closed form
+//    (a scalar Newton iteration); other contacts need a bracketed Newton search for each
+//    chord end and a piecewise Gauss quadrature (a few tens of distance evaluations).
+//    Near an isotropic relative curvature (K_max/K_min < 1.5, where m is ill-defined and
+//    swaps by 90 degrees through isotropy) the chord is blended towards the isotropic
+//    estimate (no shift of the point, parabolic chord of length 2 sqrt(2 delta/K)).
 // 4. Cap weights and the relative curvature (Hertz R*) at the contact point.
 // No state, no allocation.
 #pragma once

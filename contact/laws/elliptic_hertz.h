@@ -20,7 +20,7 @@
 namespace fiberdem {
 
 /// c(q) >= 1 for the curvature ratio q = K_max/K_min >= 1 (c(1) = 1). Tabulated once per
-/// process in ln q (step 1/8, cubic interpolation, relative error < 1e-7) up to
+/// process in ln q (step 1/8, cubic interpolation, relative error < 3e-7) up to
 /// q = e^64; held constant beyond (there R_e itself is unbounded).
 double elliptic_hertz_factor(double curvature_ratio);
 

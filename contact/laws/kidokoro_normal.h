@@ -23,11 +23,11 @@
 // the contact changes pattern. For an ellipse that fits on the cylinders, the chord is
 // its interpenetration length 2 sqrt(2 delta/K_min) with a parabolic depth, so
 // F_L/F_H = (pi sqrt(2)/4) q^(1/4)/c(q) >= 1.11 (the minimum, at q = 1), and the minimum
-// picks the line branch only where the ends cut the ellipse short. Why c(q): with c = 1 the
-// elongated Hertz force is so small (x1/3 at 1 degree) that it stays below even a cut-short line
-// force until ~0.07 degrees for the paper's elements, though the contact already spans the element;
-// with c(q) the switch comes at ~1 degree, where the cut sets in (numbers in
-// docs/contact-physics.md).
+// picks the line branch only where the ends cut the ellipse short. Why c(q): with c = 1
+// the elongated Hertz force is so small (x1/3 at 1 degree) that for the paper's elements
+// (Lc = 2.4 d, delta = 0.01 r) it stays below the cut-short line force down to 0.07
+// degrees, although the ellipse overruns the element below 4.8 degrees; with c(q) the
+// switch comes at 0.8 degrees (numbers in docs/contact-physics.md).
 //
 // Also returned, for the other laws:
 //   S_n = dF_n/d(delta): (3/2) F_n/delta = 2 E* a on the Hertz branch, (pi/4) E* l on the

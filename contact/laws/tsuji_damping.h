@@ -19,8 +19,9 @@
 // e = -X'(exit), integrated by RK4 and matched by a safeguarded secant iteration
 // (|e(beta) - e| < 1e-9; the integration itself is good to ~3e-6). Mapping::closed_form
 // keeps the textbook beta_e for comparison.
-// On the line-contact branch the spring is linear and the same beta gives a restitution
-// within a few percent of e (an ODE with X^(1/4) replaced by 1; see docs).
+// On the line-contact branch the spring is nearly linear and the same beta gives a
+// slightly higher restitution (parallel cylinders: 0.3 -> 0.326, 0.5 -> 0.527,
+// 0.9 -> 0.908; see docs/contact-physics.md).
 #pragma once
 
 #include <algorithm>

@@ -111,7 +111,7 @@ TEST_CASE("packing: fiber count, elements, radius and half lengths", "[drivers][
       // Straight: one axis, and each element's end is the next one's start (a joint).
       CHECK((body_axis(s.orientation[i]) - a0).norm() < 1e-14);  // a few ulp of a unit vector
       if (i + 1 < s.first[f + 1])
-        CHECK((axis_segment(s, i).q - axis_segment(s, i + 1).p).norm() < 1e-16);  // ulp of 0.1 m
+        CHECK((axis_segment(s, i).q - axis_segment(s, i + 1).p).norm() < 1e-15);  // ulps of 0.1 m
     }
   }
 }
@@ -134,7 +134,7 @@ TEST_CASE("packing: fiber count from total_mass, and the spec of a config", "[dr
   CHECK(fiber_count_for(f, rho) == 1);  // never fewer than one fiber
   // elements_per_fiber changes Lc but not the fiber volume (joints shared), so not the count.
   f.elements_per_fiber = 3;
-  f.total_mass = 550.0 * one;
+  f.total_mass = 550.3 * one;
   CHECK(fiber_count_for(f, rho) == 550);
 
   ExperimentConfig c;
@@ -156,10 +156,11 @@ TEST_CASE("packing: fiber count from total_mass, and the spec of a config", "[dr
   double mass = 0.0;
   for (double m : p.elements.mass)
     mass += m;
-  // The store counts every element's two caps (no shared joint spheres), so its mass is the
-  // fiber mass plus (N - 1) joint spheres per fiber.
-  const double sphere = rho * 4.0 / 3.0 * std::numbers::pi * std::pow(1.2e-3, 3);
-  CHECK(mass == Approx(550.0 * (one + 9.0 * sphere)).epsilon(1e-12));  // summation round-off
+  // The builder gives each fiber the mass rho * fiber_solid_volume (joint spheres counted
+  // once), so the packing weighs count fiber masses (to summation round-off), which is
+  // total_mass to within half a fiber.
+  CHECK(mass == Approx(550.0 * one).epsilon(1e-12));
+  CHECK(std::abs(mass - *c.fibers.total_mass) <= 0.5 * one);
 }
 
 TEST_CASE("packing: no overlap and inside the cube, several seeds and aspect ratios",
@@ -168,7 +169,7 @@ TEST_CASE("packing: no overlap and inside the cube, several seeds and aspect rat
     double aspect_ratio, fraction;
     int count;
   };
-  // Fractions near (below) the jamming fractions of docs/packing.md, so that fibers crowd.
+  // Up to 3/4 of the jamming fractions of docs/packing.md, so that fibers crowd.
   const Case cases[] = {{1.0, 0.25, 300}, {2.0, 0.22, 300}, {10.0, 0.1, 200}, {25.0, 0.05, 200}};
   for (const Case& k : cases)
     for (std::uint64_t seed : {1u, 2u, 3u}) {
@@ -211,8 +212,9 @@ TEST_CASE("packing: the box side gives the requested solid fraction", "[drivers]
     CHECK(spec.fiber_count * fiber_volume(spec) / (L * L * L) ==
           Approx(spec.solid_fraction).epsilon(kRoundOff));
     CHECK(p.solid_fraction == Approx(spec.solid_fraction).epsilon(kRoundOff));
-    // The same formula from the built elements (their Lc differ from the spec's by round-off).
-    CHECK(packing_solid_fraction(p.elements, L) == Approx(spec.solid_fraction).epsilon(kRoundOff));
+    // The same formula from the built elements: their Lc differ from the spec's by
+    // round-off, and the sum runs over up to 5500 terms (bound n eps = 6e-13; measured 6e-15).
+    CHECK(packing_solid_fraction(p.elements, L) == Approx(spec.solid_fraction).epsilon(1e-12));
   }
 
   // Eight fibers placed by hand in the unit cube, one in each octant (centres at 1/4 and 3/4,
@@ -251,13 +253,28 @@ TEST_CASE("packing: reproducible for a seed, different for another", "[drivers][
   CHECK(same == 0);  // another seed moves every element
 }
 
-TEST_CASE("packing: orientations are isotropic", "[drivers][packing]") {
-  // Dilute (fraction 0.01) in a box 25 fiber lengths wide: every direction fits, so the
-  // generator's directions are uniform on the sphere and rejections barely select them.
-  PackingSpec spec = spec_for(10.0, 20000, 0.01, 3);
-  spec.elements_per_fiber = 1;
-  const Packing p = generate_packing(spec);
-  const auto n = static_cast<double>(p.elements.fiber_count());
+namespace {
+
+// Sums of the orientation moments of the fibers of several packings.
+struct DirectionMoments {
+  double n = 0.0;
+  double abs_mean[3] = {}, second[3][3] = {}, fourth[3] = {}, mixed[3] = {};
+
+  void add(const ElementStore& s) {
+    for (std::size_t f = 0; f < s.fiber_count(); ++f) {
+      const Vec3 a = body_axis(s.orientation[s.first[f]]);
+      n += 1.0;
+      for (int k = 0; k < 3; ++k) {
+        const int j = (k + 1) % 3;
+        abs_mean[k] += std::abs(a[k]);
+        second[k][k] += a[k] * a[k];
+        second[k][j] += a[k] * a[j];
+        fourth[k] += std::pow(a[k], 4);
+        mixed[k] += a[k] * a[k] * a[j] * a[j];
+      }
+    }
+  }
+
   // Moments of a uniform direction a, and the variance of each sampled quantity:
   //   |a_k|        mean 1/2,  variance 1/12 (|a_k| is uniform on [0, 1])
   //   a_k^2        mean 1/3,  variance 1/5 - 1/9 = 4/45
@@ -265,32 +282,44 @@ TEST_CASE("packing: orientations are isotropic", "[drivers][packing]") {
   //   a_k^4        mean 1/5,  variance 1/9 - 1/25 = 16/225
   //   a_j^2 a_k^2  mean 1/15, variance 1/105 - 1/225 = 8/1575
   // A bias with the symmetry of the cube (towards the faces or the diagonals: what walls or
-  // a bad sampler would give) leaves the second moments at I/3, so the first and fourth
-  // moments are what can catch it: normalising a point of the cube without rejecting the
-  // corners gives E|a_k| = 0.516 and E[a_j^2 a_k^2] = 0.076, 8 and 19 standard errors off.
-  // Tolerance: 4 standard errors of the mean over n fibers, which a correct generator
-  // exceeds with probability 6e-5 per check.
-  auto tol = [n](double variance) { return 4.0 * std::sqrt(variance / n); };
-  double abs_mean[3] = {}, second[3][3] = {}, fourth[3] = {}, mixed[3] = {};
-  for (std::size_t i = 0; i < p.elements.size(); ++i) {
-    const Vec3 a = body_axis(p.elements.orientation[i]);
+  // a bad sampler give) leaves the second moments at I/3, so the first and fourth moments
+  // are the ones that catch it. Tolerance: 4 standard errors of the mean over n fibers,
+  // which a correct generator exceeds with probability 6e-5 per check.
+  void check_isotropic() const {
+    auto tol = [this](double variance) { return 4.0 * std::sqrt(variance / n); };
     for (int k = 0; k < 3; ++k) {
+      INFO("axis " << k << ", " << n << " fibers");
       const int j = (k + 1) % 3;
-      abs_mean[k] += std::abs(a[k]) / n;
-      second[k][k] += a[k] * a[k] / n;
-      second[k][j] += a[k] * a[j] / n;
-      fourth[k] += std::pow(a[k], 4) / n;
-      mixed[k] += a[k] * a[k] * a[j] * a[j] / n;
+      CHECK(std::abs(abs_mean[k] / n - 0.5) < tol(1.0 / 12.0));
+      CHECK(std::abs(second[k][k] / n - 1.0 / 3.0) < tol(4.0 / 45.0));
+      CHECK(std::abs(second[k][j] / n) < tol(1.0 / 15.0));
+      CHECK(std::abs(fourth[k] / n - 0.2) < tol(16.0 / 225.0));
+      CHECK(std::abs(mixed[k] / n - 1.0 / 15.0) < tol(8.0 / 1575.0));
     }
   }
-  for (int k = 0; k < 3; ++k) {
-    INFO("axis " << k);
-    const int j = (k + 1) % 3;
-    CHECK(std::abs(abs_mean[k] - 0.5) < tol(1.0 / 12.0));
-    CHECK(std::abs(second[k][k] - 1.0 / 3.0) < tol(4.0 / 45.0));
-    CHECK(std::abs(second[k][j]) < tol(1.0 / 15.0));
-    CHECK(std::abs(fourth[k] - 0.2) < tol(16.0 / 225.0));
-    CHECK(std::abs(mixed[k] - 1.0 / 15.0) < tol(8.0 / 1575.0));
+};
+
+}  // namespace
+
+TEST_CASE("packing: orientations are isotropic", "[drivers][packing]") {
+  SECTION("dilute, box 25 fiber lengths wide") {
+    // Every direction fits and rejections are rare. Normalising a point of the cube without
+    // rejecting its corners would give E|a_k| = 0.516 and E[a_j^2 a_k^2] = 0.076 here,
+    // 8 and 19 standard errors off.
+    PackingSpec spec = spec_for(10.0, 20000, 0.01, 3);
+    spec.elements_per_fiber = 1;
+    DirectionMoments m;
+    m.add(generate_packing(spec).elements);
+    m.check_isotropic();
+  }
+  SECTION("the paper's case, box 2.4 fiber lengths wide, 20 seeds") {
+    // Rejections are frequent (12 attempts per fiber) and the walls are near. Drawing a new
+    // direction at every attempt gave E[a_j^2 a_k^2] 9 standard errors below 1/15 here
+    // (fibers parallel to a face find room more easily).
+    DirectionMoments m;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+      m.add(generate_packing(spec_for(25.0, 550, 0.05, seed)).elements);
+    m.check_isotropic();
   }
 }
 
@@ -308,6 +337,11 @@ TEST_CASE("packing: impossible requests throw PackingError", "[drivers][packing]
   CHECK_THROWS_WITH(
       generate_packing(spec_for(25.0, 1, 0.05, 1)),
       Contains("does not fit") && Contains("initial_solid_fraction") && Contains("fibers.count"));
+
+  // Twelve fibers: the cube (0.67 fiber lengths) takes a fiber only near its diagonals, and
+  // a few fill those; the message says the cube is the problem.
+  CHECK_THROWS_WITH(generate_packing(spec_for(25.0, 12, 0.05, 1)),
+                    Contains("longer than the cube side") && Contains("fibers.count"));
 
   // A sphere of several elements.
   PackingSpec sphere = spec_for(1.0, 10, 0.1, 1);

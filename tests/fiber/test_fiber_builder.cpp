@@ -1,6 +1,7 @@
 // Fiber construction (fiber/fiber_builder.h): geometry of straight fibers and polylines,
 // parallel transport of the element frames, and the errors for impossible input.
 #include <catch2/catch.hpp>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -40,7 +41,16 @@ TEST_CASE("straight fiber: count, lengths, positions, orientations", "[fiber][bu
   CHECK(s.first == std::vector<std::size_t>{0, 10});
   const double lc = (length - d) / n;
   CHECK(lc == Approx(2.4 * d).epsilon(1e-14));  // L = N Lc + d
-  const CapsuleMass m = capsule_mass(rho, r, lc);
+  // Each element: its cylinder plus 1/N of the fiber's end caps; the capsule's inertia scaled
+  // to that mass. The fiber's mass is rho times its solid volume.
+  const CapsuleMass capsule = capsule_mass(rho, r, lc);
+  const double element_mass = rho * (std::numbers::pi * r * r * lc +
+                                     4.0 / 3.0 * std::numbers::pi * r * r * r / n);
+  const CapsuleMass m{element_mass, capsule.inertia_axial * element_mass / capsule.mass,
+                      capsule.inertia_transverse * element_mass / capsule.mass};
+  double fiber_mass = 0.0;
+  for (std::size_t k = 0; k < s.size(); ++k) fiber_mass += s.mass[k];
+  CHECK(fiber_mass == Approx(rho * fiber_solid_volume(r, lc, n)).epsilon(1e-13));
   for (std::size_t k = 0; k < s.size(); ++k) {
     INFO("element " << k);
     CHECK(s.radius[k] == r);
@@ -162,11 +172,9 @@ TEST_CASE("fiber builder rejects impossible fibers", "[fiber][builder]") {
   CHECK_NOTHROW(add_straight_fiber(s, Vec3::Zero(), Vec3(d * (1.0 - 1e-15), 0, 0), d, 1, 1000.0));
 }
 
-// Known defect, reported to the lead: add_polyline_fiber() validates node by node and throws
-// after appending the elements before the bad node, without end_fiber(), so the store holds a
-// half-built fiber (elements outside any fiber range). Tagged [!mayfail] until the builder
-// validates all nodes before adding any element.
-TEST_CASE("a rejected polyline leaves the store unchanged", "[fiber][builder][!mayfail]") {
+// add_polyline_fiber() validates every node before adding any element, so a rejected fiber
+// never leaves a half-built range behind.
+TEST_CASE("a rejected polyline leaves the store unchanged", "[fiber][builder]") {
   ElementStore s;
   CHECK_THROWS_AS(
       add_polyline_fiber(s, {Vec3::Zero(), Vec3(0.01, 0, 0), Vec3(0.01, 0, 0)}, 2e-3, 1000.0),

@@ -92,7 +92,8 @@ TEST_CASE("cantilever tip deflection converges to Euler-Bernoulli as N grows",
     // Against Euler-Bernoulli itself: within the predicted discretisation plus shear error.
     CHECK(std::abs(error_eb) < std::abs(predicted_eb) + 3e-6);
     if (previous_midpoint_error != 0.0) {
-      // Doubling N divides h^2/a^2 by (2 (N-1)/(2N-1))^2 ~ 4.4 (N = 10 -> 20), 4.2 (20 -> 40).
+      // Doubling N at fixed L divides (h/a)^2 = 1/(N-1)^2 by ((2N-1)/(N-1))^2: 4.46 (N = 10
+      // -> 20), 4.21 (20 -> 40). The bound 4 leaves room for the 3e-6 residual.
       const double ratio = previous_midpoint_error / error_midpoint;
       report(tag + ": midpoint-error reduction from N/2", ratio);
       CHECK(ratio > 4.0);

@@ -35,9 +35,10 @@ inline void report(const std::string& what, double value) {
   if (std::getenv("FIBERDEM_TEST_REPORT")) std::printf("[report] %s = %.6e\n", what.c_str(), value);
 }
 
-/// The validation scenes have 2 to 40 elements: OpenMP fork/join per step costs more than
-/// the work, so they run on one thread (thread invariance is tested elsewhere). Restores
-/// the previous setting.
+/// The validation scenes have 2 to 40 elements, where an OpenMP fork/join per step costs
+/// more than the work. The kernels already run serially below their size threshold; this
+/// guard keeps the scenes serial whatever that threshold becomes (thread invariance is
+/// tested elsewhere). Restores the previous setting.
 class SingleThread {
  public:
   SingleThread() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
@@ -107,9 +108,15 @@ struct DiscreteCantilever {
   double polar_moment() const { return 2.0 * second_moment(); }
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
   double ei() const { return youngs_modulus * second_moment(); }
-  CapsuleMass element() const { return capsule_mass(density, radius(), h()); }
-  /// Mass per unit length of the chain: each element is a whole capsule, so the joint
-  /// spheres count twice: rho A (1 + 4 r/(3 h)).
+  /// Mass properties of one element as fiber_builder sets them: the cylinder plus an equal
+  /// share of the fiber's two end caps, with the capsule's inertia scaled to that mass.
+  CapsuleMass element() const {
+    const CapsuleMass c = capsule_mass(density, radius(), h());
+    const double cap = 4.0 / 3.0 * std::numbers::pi * std::pow(radius(), 3) / elements;
+    const double m = density * (area() * h() + cap);
+    return {m, c.inertia_axial * m / c.mass, c.inertia_transverse * m / c.mass};
+  }
+  /// Mass per unit length of the chain: rho A (1 + 4 r/(3 N h)) (the end caps spread out).
   double line_density() const { return element().mass / h(); }
   /// Length of the continuous beam the chain vibrates like: from the clamp to the end-cap
   /// centre of the last element, (N - 1/2) h (stiffness over a, mass over a + h/2).
@@ -170,6 +177,55 @@ inline std::string cantilever_fiber(const DiscreteCantilever& c, const Vec3& tip
   if (tip_torque != Vec3::Zero())
     s += "      torques:\n        - {element: " + last + ", torque: " + yaml(tip_torque) + "}\n";
   return s;
+}
+
+/// Contact keys of a contact validation scene (tests/validation/test_contact_*.cpp).
+struct ContactSceneSettings {
+  double duration = 1.0;         ///< s
+  Vec3 gravity = Vec3::Zero();   ///< m/s^2
+  double global_damping = 0.0;   ///< 1/s
+  double restitution = 0.5;      ///< material.restitution
+  double friction = 0.0;         ///< contact.friction (fiber-fiber)
+  double wall_friction = 0.0;    ///< contact.wall_friction
+  double impact_speed = 0.0;     ///< numerics.impact_speed, m/s; 0 = auto
+};
+
+/// The top of a contact scene file, up to and including "scene:\n"; the caller appends
+/// "  walls:\n" with wall_entry() lines and "  fibers:\n" with fiber_entry() lines.
+inline std::string contact_scene_header(const SceneMaterial& m, const ContactSceneSettings& c) {
+  std::string s = "experiment: scene\nduration: " + yaml(c.duration) +
+                  "\ngravity: " + yaml(c.gravity) + "\nglobal_damping: " + yaml(c.global_damping) +
+                  "\nmaterial:\n  density: " + yaml(m.density) +
+                  "\n  youngs_modulus: " + yaml(m.youngs_modulus) +
+                  "\n  poisson_ratio: " + yaml(m.poisson_ratio) +
+                  "\n  restitution: " + yaml(c.restitution) +
+                  "\n  bond_damping: " + yaml(m.bond_damping) +
+                  "\ncontact:\n  friction: " + yaml(c.friction) +
+                  "\n  wall_friction: " + yaml(c.wall_friction) +
+                  "\nnumerics:\n  time_step: auto\n  time_step_safety: " + yaml(m.time_step_safety) +
+                  "\n";
+  if (c.impact_speed > 0.0) s += "  impact_speed: " + yaml(c.impact_speed) + "\n";
+  return s + "scene:\n";
+}
+
+/// One entry of scene.walls.
+inline std::string wall_entry(const Vec3& point, const Vec3& normal,
+                              const Vec3& velocity = Vec3::Zero()) {
+  return "    - {point: " + yaml(point) + ", normal: " + yaml(normal) +
+         ", velocity: " + yaml(velocity) + "}\n";
+}
+
+/// One straight entry of scene.fibers (start/end are the tips; |end - start| = diameter and
+/// one element make a sphere). `extra` holds further keys of the entry, each line indented
+/// by six spaces ("      fixed: [0]\n").
+inline std::string fiber_entry(const Vec3& start, const Vec3& end, double diameter, int elements,
+                               const Vec3& velocity = Vec3::Zero(),
+                               const Vec3& angular_velocity = Vec3::Zero(),
+                               const std::string& extra = "") {
+  return "    - start: " + yaml(start) + "\n      end: " + yaml(end) +
+         "\n      diameter: " + yaml(diameter) + "\n      elements: " + std::to_string(elements) +
+         "\n      velocity: " + yaml(velocity) +
+         "\n      angular_velocity: " + yaml(angular_velocity) + "\n" + extra;
 }
 
 }  // namespace fiberdem::validation
