@@ -10,9 +10,12 @@
 // Servo (per wall, every step): the wall's normal speed outward is
 //     u = G (F_n - p A),   G = alpha / (K_c dt),   |u| <= u_max,
 // where F_n is the normal force the elements exert on the wall, A its current area, K_c
-// the summed normal stiffness of its contacts and alpha the gain (0.5 by default): each
+// the summed normal stiffness of its contacts and alpha the gain: each
 // step closes the fraction alpha of the force error if the packing responds with
 // stiffness K_c. With no contacts (K_c = 0) the wall moves inward at u_max.
+// The default alpha = 0.01: with 0.5 the walls of a rubber-fiber packing chatter at the
+// two-step period (contacts respond through element inertia, not instantly), sitting at the
+// speed cap and 5 % off the target; 0.01 settles within 0.5 % (docs/physics.md).
 #pragma once
 
 #include <array>
@@ -29,7 +32,7 @@ inline constexpr std::array<BoxWall, 4> kLateralWalls{BoxWall::x_min, BoxWall::x
 
 struct ServoParams {
   double pressure = 0.0;   ///< target normal stress p, Pa
-  double gain = 0.5;       ///< alpha, (0, 1]
+  double gain = 0.01;      ///< alpha, (0, 1]
   double max_speed = 0.0;  ///< u_max, m/s
 };
 

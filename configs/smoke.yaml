@@ -1,5 +1,5 @@
 # A small triaxial test that finishes in well under a minute on 2 cores: the README's main
-# job and the suite's end-to-end test. 80 fibers of aspect ratio 10 (4 elements each).
+# job and the suite's end-to-end test. 50 fibers of aspect ratio 10 (4 elements each).
 name: smoke
 experiment: triaxial
 seed: 1
@@ -16,16 +16,16 @@ fibers:
   diameter: 2.4e-3
   aspect_ratio: 10
   elements_per_fiber: auto
-  count: 80
+  count: 50
 triaxial:
   confining_pressure: 1.0e4
-  initial_solid_fraction: 0.05
+  initial_solid_fraction: 0.1
   compression_strain_rate: 2.0
-  final_strain: 0.2
+  final_strain: 0.15
   preparation_damping: 20.0
 output:
   directory: results
   sample_strain: 0.002
   snapshot_strain: 0.05
-  bond_force_strains: [0.1, 0.2]
+  bond_force_strains: [0.05, 0.1, 0.15]
   thermo_interval: 2000

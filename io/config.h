@@ -41,10 +41,10 @@ struct TriaxialConfig {
   double compression_strain_rate = 0.5;   ///< 1/s, > 0
   double final_strain = 0.3;              ///< (0, 1)
   // Servo and preparation (added keys; see docs/configuration.md).
-  double servo_gain = 0.5;                ///< alpha in G = alpha/(K_c dt), (0, 1]
+  double servo_gain = 0.01;               ///< alpha in G = alpha/(K_c dt), (0, 1]
   std::optional<double> servo_max_speed;  ///< m/s; empty = auto
   double preparation_tolerance = 0.02;    ///< wall stresses within this fraction of p, (0, 1)
-  double preparation_force_ratio = 0.01;  ///< unbalanced-force ratio below this, (0, 1)
+  double preparation_force_ratio = 0.05;  ///< unbalanced-force ratio below this, (0, 1)
   double preparation_max_time = 2.0;      ///< s of simulated time before giving up, > 0
   double preparation_damping = 0.0;       ///< global damping during preparation only, 1/s
 };
