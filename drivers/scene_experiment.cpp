@@ -10,8 +10,8 @@
 
 #include "drivers/progress.h"
 #include "drivers/run_error.h"
+#include "drivers/run_record.h"
 #include "drivers/simulation.h"
-#include "fiberdem_version.h"
 #include "io/result_writer.h"
 
 namespace fiberdem {
@@ -23,14 +23,6 @@ int resolve_threads(int option_threads, int config_threads) {
 }
 
 namespace {
-
-bool state_is_finite(const ElementStore& s) {
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (!s.position[i].allFinite() || !s.velocity[i].allFinite() ||
-        !s.angular_velocity[i].allFinite())
-      return false;
-  return true;
-}
 
 std::vector<double> bond_axial_forces(const Simulation& sim) {
   std::vector<double> f;
@@ -55,19 +47,8 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
       with_positions ? steps_for(*config.output.sample_time, dt)
                      : std::max<std::uint64_t>(1, total_steps / 100);
 
-  const std::string dir =
-      options.output_directory.empty() ? config.output.directory : options.output_directory;
-  std::filesystem::create_directories(dir);
-  summary.result_path = (std::filesystem::path(dir) / (config.name + ".h5")).string();
-
-  Provenance prov;
-  prov.version = FIBERDEM_VERSION;
-  prov.git_hash = FIBERDEM_GIT_HASH;
-  prov.seed = config.seed;
-  prov.threads = summary.threads;
-  prov.time_step = dt;
-  prov.elements = sim.elements().size();
-  prov.started = utc_timestamp();
+  summary.result_path = result_path(config, options);
+  Provenance prov = opening_provenance(config, summary.threads, dt, sim.elements().size());
   ResultWriter out(summary.result_path, config.yaml, prov);
   out.write_topology(sim.elements());
 
@@ -88,14 +69,7 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
 
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& status) {
-    summary.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary.steps = sim.steps_done();
-    prov.steps = summary.steps;
-    prov.wall_seconds = summary.wall_seconds;
-    prov.finished = utc_timestamp();
-    prov.status = status;
-    out.write_provenance(prov);
+    close_record(out, prov, summary, sim.steps_done(), t0, status);
   };
 
   Progress progress(options.quiet);

@@ -13,8 +13,8 @@
 #include "drivers/packing_generator.h"
 #include "drivers/progress.h"
 #include "drivers/run_error.h"
+#include "drivers/run_record.h"
 #include "drivers/simulation.h"
-#include "fiberdem_version.h"
 #include "io/config_error.h"
 #include "io/result_writer.h"
 #include "io/xdmf_writer.h"
@@ -27,12 +27,6 @@ namespace {
 
 constexpr BoxWall kServoWalls[] = {BoxWall::top, BoxWall::x_min, BoxWall::x_max, BoxWall::y_min,
                                    BoxWall::y_max};
-
-bool state_is_finite(const ElementStore& s) {
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (!s.position[i].allFinite() || !s.velocity[i].allFinite()) return false;
-  return true;
-}
 
 // Largest relative deviation of the servo walls' stresses from the target.
 double servo_stress_error(const TriaxialBox& box, double p, bool include_top) {
@@ -78,18 +72,8 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   const double inertial_number = tx.compression_strain_rate * d * std::sqrt(config.material.density / p);
 
   // 2. The result file.
-  const std::string dir =
-      options.output_directory.empty() ? config.output.directory : options.output_directory;
-  std::filesystem::create_directories(dir);
-  summary.result_path = (std::filesystem::path(dir) / (config.name + ".h5")).string();
-  Provenance prov;
-  prov.version = FIBERDEM_VERSION;
-  prov.git_hash = FIBERDEM_GIT_HASH;
-  prov.seed = config.seed;
-  prov.threads = summary.threads;
-  prov.time_step = dt;
-  prov.elements = sim.elements().size();
-  prov.started = utc_timestamp();
+  summary.result_path = result_path(config, options);
+  Provenance prov = opening_provenance(config, summary.threads, dt, sim.elements().size());
   ResultWriter out(summary.result_path, config.yaml, prov);
   out.write_topology(sim.elements());
   out.write_attribute("/provenance", "inertial_number", inertial_number);
@@ -110,7 +94,7 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
                           {6, 4});
   }
   const std::string xdmf_path =
-      (std::filesystem::path(dir) / (config.name + ".xdmf")).string();
+      (std::filesystem::path(summary.result_path).replace_extension(".xdmf")).string();
   std::vector<XdmfSnapshot> xdmf_snapshots;
 
   spdlog::info("triaxial '{}': {} fibers x {} elements, box {:.4g} m, initial solid fraction {:.4g}",
@@ -129,13 +113,7 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
 
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& status) {
-    summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary.steps = sim.steps_done();
-    prov.steps = summary.steps;
-    prov.wall_seconds = summary.wall_seconds;
-    prov.finished = utc_timestamp();
-    prov.status = status;
-    out.write_provenance(prov);
+    close_record(out, prov, summary, sim.steps_done(), t0, status);
   };
   auto fail = [&](const std::string& why) {
     finish("failed: " + why);
