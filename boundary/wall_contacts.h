@@ -2,13 +2,15 @@
 // sphere-plane contact (contact/geometry/segment_plane.h) evaluated by the same contact
 // model as element pairs, with the wall as a rigid body j of infinite mass moving at its
 // velocity. History is kept per (element, wall, end), so a capsule lying flat carries two
-// springs and one end lifting off does not disturb the other.
+// springs and one end lifting off does not disturb the other. When both ends touch, each
+// contact damps against its stiffness share of the element's mass (end_mass_shares below).
 //
 // Parallel over elements; each element sums its wall contacts in wall order, and each
 // wall's total force is the sum over elements in element order (serial), so the results
 // do not depend on the thread count.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "boundary/wall.h"
@@ -44,8 +46,25 @@ class WallContacts {
   std::vector<Vec3> force_on_wall_;  // [(element * walls + wall)]
 };
 
+/// The mass each touching end of one element damps against (normal and tangential
+/// damping of the model). One end: the element's mass m. Both ends (a capsule lying on the
+/// wall): the two contacts act in parallel on one body, so each gets the share of m its
+/// stiffness carries, m S_k/(S_0 + S_1). The pair then damps like one contact of stiffness
+/// S_0 + S_1 on mass m, so a flat landing has the calibrated restitution (with m on each
+/// end the damping ratio is sqrt(2) too high: e = 0.5 came out 0.39), and the shares are
+/// continuous as one end lifts off (S -> 0 gives that end nothing, the other m).
 template <class Model>
-void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Model& model, double dt) {
+std::array<double, 2> end_mass_shares(const Model& model, const PlaneContacts& pc, double mass) {
+  if (pc.count < 2) return {mass, mass};
+  const double s0 = model.normal.force(pc.contact[0]).stiffness;
+  const double s1 = model.normal.force(pc.contact[1]).stiffness;
+  if (!(s0 + s1 > 0.0)) return {0.5 * mass, 0.5 * mass};
+  return {mass * s0 / (s0 + s1), mass * s1 / (s0 + s1)};
+}
+
+template <class Model>
+void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Model& model,
+                           double dt) {
   const std::size_t nw = walls.size();
   if (nw == 0) return;
   if (nw != walls_ || state_.size() != 2 * nw * s.size()) reset(s.size(), nw);
@@ -59,13 +78,14 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
       const PlaneContacts pc = segment_plane(c, walls[w].plane);
       bool touched[2] = {false, false};
       Vec3 on_wall = Vec3::Zero();
+      const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
       for (int k = 0; k < pc.count; ++k) {
         const std::size_t h = 2 * slot + static_cast<std::size_t>(pc.end[k]);
         const ContactGeometry& g = pc.contact[k];
-        const RelativeMotion motion =
-            relative_motion(g, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
+        const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
+                                                      walls[w].velocity, Vec3::Zero());
         const PairState state = touching_[h] ? state_[h] : PairState{};
-        const auto r = model.force(g, motion, state, s.mass[e], dt);
+        const auto r = model.force(g, motion, state, mass[k], dt);
         state_[h] = r.state;
         normal_force_[h] = r.normal_force;
         stiffness_[h] = r.normal_stiffness;

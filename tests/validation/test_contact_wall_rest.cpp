@@ -1,7 +1,15 @@
-// Fibers at rest and sliding on a wall under gravity.
+// Fibers on a wall under gravity, through scenes: a rod dropped tilted comes to rest flat
+// on its Hertz overlap, and a fiber on an incline sticks below the friction angle and
+// slides with a = g (sin alpha - mu cos alpha) above it.
+//
+// Statics of a straight fiber lying on a plane: every element touches with both axis
+// ends, each a sphere-plane Hertz contact (R* = r, E* = E/(1 - nu^2), rigid wall). By
+// symmetry each element carries its own weight on its two ends with no bond force, so each
+// end carries f = m g/2 at the overlap delta_s = (3 f/(4 E* sqrt(r)))^{2/3} and every
+// element centre sits at z = r - delta_s; the wall carries the whole weight.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 #include "drivers/simulation.h"
@@ -18,118 +26,196 @@ constexpr double kRadius = 0.5 * kDiameter;
 constexpr double kElementAxis = 2.4 * kDiameter;  // the paper's Lc
 constexpr double kG = 9.81;
 
-double effective_modulus_wall(const SceneMaterial& m) {
-  return m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
-}
-
-// Hertz overlap of a sphere-plane contact (R* = r) carrying force f.
+// Hertz overlap of a sphere-plane contact (R* = r) carrying the force f.
 double hertz_overlap(const SceneMaterial& m, double f) {
-  return std::pow(3.0 * f / (4.0 * effective_modulus_wall(m) * std::sqrt(kRadius)), 2.0 / 3.0);
+  const double e_star = m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
+  return std::pow(3.0 * f / (4.0 * e_star * std::sqrt(kRadius)), 2.0 / 3.0);
 }
 
-double element_mass(const SceneMaterial& m) {
-  return capsule_mass(m.density, kRadius, kElementAxis).mass;
+double total_mass(const ElementStore& s) {
+  double mass = 0.0;
+  for (std::size_t e = 0; e < s.size(); ++e)
+    mass += s.mass[e];
+  return mass;
+}
+
+Vec3 centre_of_mass(const ElementStore& s, bool velocity) {
+  Vec3 x = Vec3::Zero();
+  for (std::size_t e = 0; e < s.size(); ++e)
+    x += s.mass[e] * (velocity ? s.velocity[e] : s.position[e]);
+  return x / total_mass(s);
+}
+
+struct RestState {
+  double height_error = 0.0;      ///< max |z_e - (r - delta_s)|/delta_s
+  double tilt = 0.0;              ///< max |axis_z| over the elements
+  double wall_force_error = 0.0;  ///< |F_wall,z/(M g) + 1|
+  int contacts = 0;
+  double speed = 0.0;  ///< largest element speed, m/s
+  double spin = 0.0;   ///< largest angular speed, rad/s
+  double delta_s = 0.0;
+};
+
+RestState drop(double wall_friction) {
+  SceneMaterial m;
+  m.bond_damping = 0.1;
+  ContactSceneSettings c;
+  c.gravity = Vec3(0, 0, -kG);
+  c.restitution = 0.5;
+  c.wall_friction = wall_friction;
+  // gamma t = 16 at the end of the run: the free motion left is e^{-16} = 1e-7 of the
+  // impact speed (~0.1 m/s).
+  c.global_damping = 20.0;
+  c.duration = 0.8;
+  const int n = 4;
+  const double length = n * kElementAxis + kDiameter;
+  const double tilt = 10.0 * std::numbers::pi / 180.0;
+  const Vec3 axis(std::cos(tilt), 0.0, std::sin(tilt));
+  // The lower cap 0.5 mm above the wall; a sideways velocity so that it lands generically.
+  const Vec3 start = Vec3(0.0, 0.0, kRadius + 0.5e-3) - kRadius * axis;
+  const std::string text =
+      contact_scene_header(m, c) + "  walls:\n" + wall_entry(Vec3::Zero(), Vec3::UnitZ()) +
+      "  fibers:\n" +
+      fiber_entry(start, start + length * axis, kDiameter, n, Vec3(0.01, 0.005, 0.0));
+  Simulation sim(parse_experiment(text, "drop.yaml"));
+  sim.advance(c.duration);
+  const ElementStore& s = sim.elements();
+  RestState r;
+  for (std::size_t e = 0; e < s.size(); ++e) {
+    const double delta = hertz_overlap(m, 0.5 * s.mass[e] * kG);
+    r.delta_s = delta;
+    r.height_error =
+        std::max(r.height_error, std::abs(s.position[e].z() - (kRadius - delta)) / delta);
+    r.tilt = std::max(r.tilt, std::abs(body_axis(s.orientation[e]).z()));
+    r.speed = std::max(r.speed, s.velocity[e].norm());
+    r.spin = std::max(r.spin, s.angular_velocity[e].norm());
+  }
+  r.wall_force_error = std::abs(sim.walls()[0].force.z() / (total_mass(s) * kG) + 1.0);
+  r.contacts = sim.walls()[0].contacts;
+  return r;
 }
 
 }  // namespace
 
-TEST_CASE("explore drop", "[validation][contact][wall]") {
-  SingleThread one;
-  SceneMaterial m;
-  m.bond_damping = std::getenv("BD") ? std::atof(std::getenv("BD")) : 0.1;
-  ContactSceneSettings c;
-  c.gravity = Vec3(0, 0, -kG);
-  c.restitution = 0.5;
-  c.wall_friction = std::getenv("MU") ? std::atof(std::getenv("MU")) : 0.3;
-  c.global_damping = std::getenv("GAMMA") ? std::atof(std::getenv("GAMMA")) : 20.0;
-  c.duration = 1.0;
-  const int n = std::getenv("N") ? std::atoi(std::getenv("N")) : 4;
-  const double length = n * kElementAxis + kDiameter;
-  const double tilt = 10.0 * std::numbers::pi / 180.0;
-  const Vec3 axis(std::cos(tilt), 0.0, std::sin(tilt));
-  const Vec3 first_cap(0.0, 0.0, kRadius + 0.5e-3);
-  const Vec3 start = first_cap - kRadius * axis;
-  const Vec3 end = start + length * axis;
-  const std::string text = contact_scene_header(m, c) + "  walls:\n" +
-                           wall_entry(Vec3::Zero(), Vec3::UnitZ()) + "  fibers:\n" +
-                           fiber_entry(start, end, kDiameter, n, Vec3(0.01, 0.005, 0.0));
-  Simulation sim(parse_experiment(text, "drop.yaml"));
-  const double delta_s = hertz_overlap(m, 0.5 * element_mass(m) * kG);
-  std::printf("dt %g delta_s %g\n", sim.time_step(), delta_s);
-  for (int k = 0; k < (std::getenv("LONG") ? 60 : 20); ++k) {
-    sim.advance(0.05);
-    const ElementStore& s = sim.elements();
-    double dz = 0, vmax = 0, tilt_max = 0;
-    for (std::size_t e = 0; e < s.size(); ++e) {
-      dz = std::max(dz, std::abs(s.position[e].z() - (kRadius - delta_s)));
-      vmax = std::max(vmax, s.velocity[e].norm());
-      tilt_max = std::max(tilt_max, std::abs(body_axis(s.orientation[e]).z()));
-    }
-    std::printf("t=%.2f dz/delta_s %.3e vmax %.3e axis_z %.3e Fwall/W+1 %.3e contacts %d\n", sim.time(),
-                dz / delta_s, vmax, tilt_max, sim.walls()[0].force.z() / (n * element_mass(m) * kG) + 1,
-                sim.walls()[0].contacts);
-    if (std::getenv("ENERGY")) std::printf("   KE %.10e Ub %.10e Ug %.10e\n", sim.kinetic_energy(), sim.bond_energy(), sim.gravity_energy());
+TEST_CASE("a fiber dropped tilted onto a wall comes to rest flat on its Hertz overlap",
+          "[validation][contact][wall]") {
+  SingleThread one_thread;
+  SECTION("frictionless wall") {
+    const RestState r = drop(0.0);
+    report("drop, mu_wall = 0: max |z - (r - delta_s)|/delta_s", r.height_error);
+    report("drop, mu_wall = 0: max |axis_z|", r.tilt);
+    report("drop, mu_wall = 0: |F_wall/(M g) + 1|", r.wall_force_error);
+    report("drop, mu_wall = 0: largest speed (m/s)", r.speed);
+    // Both ends of all four elements on the wall.
+    CHECK(r.contacts == 8);
+    // Without friction nothing locks a deformation in: the fiber reaches the symmetric
+    // state. Left: the damped motion (1e-7 of the impact) and round-off of heights
+    // (1e-16 m against delta_s = 1.4e-7 m): 1e-6 delta_s.
+    CHECK(r.height_error < 1e-6);
+    // Flat: the ends of an element differ in height by L_c |axis_z| < 1e-6 delta_s.
+    CHECK(r.tilt * kElementAxis < 1e-6 * r.delta_s);
+    // Static to the residual motion: the wall carries the weight.
+    CHECK(r.wall_force_error < 1e-6);
   }
-  if (std::getenv("JITTER")) {
-    for (int k = 0; k < 12; ++k) {
-      sim.step();
-      const ElementStore& q = sim.elements();
-      std::printf("step: v0 %s w0 %s | v1 %s f0 %s\n", yaml(q.velocity[0]).c_str(), yaml(q.angular_velocity[0]).c_str(), yaml(q.velocity[1]).c_str(), yaml(q.force[0]).c_str());
-    }
-    auto st = sim.wall_contacts();
-    (void)st;
+  SECTION("frictional wall") {
+    const RestState r = drop(0.3);
+    report("drop, mu_wall = 0.3: max |z - (r - delta_s)|/delta_s", r.height_error);
+    report("drop, mu_wall = 0.3: max |axis_z|", r.tilt);
+    report("drop, mu_wall = 0.3: |F_wall/(M g) + 1|", r.wall_force_error);
+    report("drop, mu_wall = 0.3: largest speed (m/s)", r.speed);
+    report("drop, mu_wall = 0.3: largest spin (rad/s)", r.spin);
+    CHECK(r.contacts == 8);
+    // With friction the landing locks some bending into the fiber (the in-plane shape is
+    // held by the sticking springs, ~4e-14 J of bond energy), which shifts weight between
+    // the ends: the end forces spread by +-5 % about m g/2, so the overlaps by 2/3 of that.
+    // 5 % of delta_s covers it; a missing or doubled contact would be off by 60 % or more.
+    CHECK(r.height_error < 0.05);
+    CHECK(r.tilt * kElementAxis < 0.1 * r.delta_s);
+    CHECK(r.wall_force_error < 1e-6);
+    // The locked-in bending relaxes by a slow roll of the fiber about its axis (sticking
+    // contacts roll freely; the released bond energy feeds the global damping): ~1e-7 m/s
+    // here. 1e-5 m/s is 1e-4 of the landing speed (0.1 m/s after the 0.5 mm fall).
+    CHECK(r.speed < 1e-5);
   }
-  const ElementStore& s = sim.elements();
-  double mass = 0;
-  for (std::size_t e = 0; e < s.size(); ++e) {
-    mass += s.mass[e];
-    const double ds = hertz_overlap(m, 0.5 * s.mass[e] * kG);
-    std::printf("e %zu mass %.6e z-(r-ds) %.3e axis %s v %s w %s\n", e, s.mass[e],
-                (s.position[e].z() - (kRadius - ds))/ds, yaml(body_axis(s.orientation[e])).c_str(), yaml(s.velocity[e]).c_str(), yaml(s.angular_velocity[e]).c_str());
-  }
-  for (double f : sim.wall_contacts().normal_forces()) std::printf("fn %.6e (mg/2 %.6e)\n", f, 0.5 * element_mass(m) * kG);
-  std::printf("wall force %s, weight %.6e\n", yaml(sim.walls()[0].force).c_str(), mass * kG);
 }
 
-TEST_CASE("explore incline", "[validation][contact][wall]") {
-  SingleThread one;
+TEST_CASE("a fiber on an incline sticks below the friction angle and slides above it",
+          "[validation][contact][wall]") {
+  // A horizontal wall and gravity tilted by alpha: g = g (sin alpha, 0, -cos alpha). A
+  // 3-element fiber along the slope direction x (so that friction pitches it, which the
+  // two ends of each element resist, instead of rolling it), placed at the static overlap
+  // of f = m g cos alpha/2 per end with no velocity, so the normal forces start balanced.
+  SingleThread one_thread;
+  const double mu = 0.4;
   SceneMaterial m;
   m.bond_damping = 0.1;
-  const double mu = 0.4;
-  for (double ratio : {0.9, 1.1, 1.5}) {
+  for (const double ratio : {0.9, 1.1, 1.5}) {
     const double alpha = std::atan(ratio * mu);
     ContactSceneSettings c;
     c.gravity = kG * Vec3(std::sin(alpha), 0, -std::cos(alpha));
     c.restitution = 0.5;
     c.wall_friction = mu;
-    c.duration = 1.0;
+    c.duration = 0.05;
     const int n = 3;
     const double length = n * kElementAxis + kDiameter;
-    const double delta_s = hertz_overlap(m, 0.5 * element_mass(m) * kG * std::cos(alpha));
+    // Element mass as the builder sets it, from a first parse.
+    const std::string fibers_at =
+        "  walls:\n" + wall_entry(Vec3::Zero(), Vec3::UnitZ()) + "  fibers:\n";
+    double mass = 0.0;
+    {
+      const Simulation probe(
+          parse_experiment(contact_scene_header(m, c) + fibers_at +
+                               fiber_entry(Vec3(0, 0, 1), Vec3(length, 0, 1), kDiameter, n),
+                           "probe.yaml"));
+      mass = probe.elements().mass[0];
+    }
+    const double delta_s = hertz_overlap(m, 0.5 * mass * kG * std::cos(alpha));
     const double z = kRadius - delta_s;
-    const std::string text = contact_scene_header(m, c) + "  walls:\n" +
-                             wall_entry(Vec3::Zero(), Vec3::UnitZ()) + "  fibers:\n" +
-                             fiber_entry(Vec3(0, 0, z), Vec3(length, 0, z), kDiameter, n);
-    Simulation sim(parse_experiment(text, "incline.yaml"));
-    auto com = [&](bool vel) {
-      const ElementStore& s = sim.elements();
-      Vec3 x = Vec3::Zero();
-      double mass = 0;
-      for (std::size_t e = 0; e < s.size(); ++e) {
-        x += s.mass[e] * (vel ? s.velocity[e] : s.position[e]);
-        mass += s.mass[e];
-      }
-      return Vec3(x / mass);
-    };
-    const Vec3 x0 = com(false);
+    Simulation sim(
+        parse_experiment(contact_scene_header(m, c) + fibers_at +
+                             fiber_entry(Vec3(0, 0, z), Vec3(length, 0, z), kDiameter, n),
+                         "incline.yaml"));
+    const Vec3 x0 = centre_of_mass(sim.elements(), false);
     sim.advance(0.01);
-    const Vec3 v1 = com(true), x1 = com(false);
+    const Vec3 x1 = centre_of_mass(sim.elements(), false),
+               v1 = centre_of_mass(sim.elements(), true);
     const double t1 = sim.time();
     sim.advance(0.04);
-    const Vec3 v2 = com(true), x2 = com(false);
-    const double a = (v2.x() - v1.x()) / (sim.time() - t1);
-    const double expected = kG * (std::sin(alpha) - mu * std::cos(alpha));
-    std::printf("ratio %.1f: a %.6e expected %.6e rel %.3e; x1-x0 %.3e x2-x1 %.3e v2 %.3e\n", ratio, a,
-                expected, a / expected - 1, x1.x() - x0.x(), x2.x() - x1.x(), v2.x());
+    const Vec3 x2 = centre_of_mass(sim.elements(), false),
+               v2 = centre_of_mass(sim.elements(), true);
+    const double dt = sim.time() - t1;
+    const std::string tag = "incline tan(alpha) = " + label(ratio) + " mu";
+    if (ratio < 1.0) {
+      // Per end: load F_L = m g sin(alpha)/2 on a Mindlin spring k_t = 8 G* sqrt(r delta_s)
+      // capped at F_c = mu m g cos(alpha)/2 (static displacement xi_s = F_L/k_t). Applied
+      // suddenly, an undamped capped spring loads elastically to F_c/k_t, then slips at F_c
+      // until the kinetic energy is spent against F_c - F_L: it stops after at most
+      // x_max = F_c^2/(2 k_t (F_c - F_L)) = 5.6 xi_s here (damping only shortens it), and
+      // sticks from then on.
+      const double g_star =
+          m.youngs_modulus / (2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio));
+      const double k_t = 8.0 * g_star * std::sqrt(kRadius * delta_s);
+      const double f_load = 0.5 * mass * kG * std::sin(alpha);
+      const double f_cap = 0.5 * mu * mass * kG * std::cos(alpha);
+      const double xi_s = f_load / k_t;
+      const double x_max = f_cap * f_cap / (2.0 * k_t * (f_cap - f_load));
+      report(tag + ": displacement in the first 10 ms / xi_s", (x1.x() - x0.x()) / xi_s);
+      report(tag + ": bound x_max / xi_s", x_max / xi_s);
+      report(tag + ": drift from 10 to 50 ms (m)", x2.x() - x1.x());
+      report(tag + ": static Mindlin displacement xi_s (m)", xi_s);
+      CHECK(std::abs(x1.x() - x0.x()) < x_max);
+      // After 10 ms the tangential oscillation (omega_t ~ 6e3 rad/s, sticking damping ratio
+      // ~0.2) has decayed by e^{-12}: any drift above 1e-4 xi_s would be creep or slip.
+      CHECK(std::abs(x2.x() - x1.x()) < 1e-4 * xi_s);
+    } else {
+      const double a = (v2.x() - v1.x()) / dt;
+      const double expected = kG * (std::sin(alpha) - mu * std::cos(alpha));
+      report(tag + ": a/(g (sin alpha - mu cos alpha)) - 1", a / expected - 1.0);
+      // Every end slides, so the friction is exactly mu times the normal forces, whose sum
+      // differs from M g cos alpha only by the normal acceleration: a_x - expected = mu a_z
+      // (round-off aside). Bound: mu |dv_z|/dt + 1e-9 of a.
+      CHECK(std::abs(a - expected) <= mu * std::abs(v2.z() - v1.z()) / dt + 1e-9 * expected);
+      CHECK(x2.x() - x1.x() > 0.0);
+    }
   }
 }

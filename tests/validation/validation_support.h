@@ -181,29 +181,26 @@ inline std::string cantilever_fiber(const DiscreteCantilever& c, const Vec3& tip
 
 /// Contact keys of a contact validation scene (tests/validation/test_contact_*.cpp).
 struct ContactSceneSettings {
-  double duration = 1.0;         ///< s
-  Vec3 gravity = Vec3::Zero();   ///< m/s^2
-  double global_damping = 0.0;   ///< 1/s
-  double restitution = 0.5;      ///< material.restitution
-  double friction = 0.0;         ///< contact.friction (fiber-fiber)
-  double wall_friction = 0.0;    ///< contact.wall_friction
-  double impact_speed = 0.0;     ///< numerics.impact_speed, m/s; 0 = auto
+  double duration = 1.0;        ///< s
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2
+  double global_damping = 0.0;  ///< 1/s
+  double restitution = 0.5;     ///< material.restitution
+  double friction = 0.0;        ///< contact.friction (fiber-fiber)
+  double wall_friction = 0.0;   ///< contact.wall_friction
+  double impact_speed = 0.0;    ///< numerics.impact_speed, m/s; 0 = auto
 };
 
 /// The top of a contact scene file, up to and including "scene:\n"; the caller appends
 /// "  walls:\n" with wall_entry() lines and "  fibers:\n" with fiber_entry() lines.
 inline std::string contact_scene_header(const SceneMaterial& m, const ContactSceneSettings& c) {
-  std::string s = "experiment: scene\nduration: " + yaml(c.duration) +
-                  "\ngravity: " + yaml(c.gravity) + "\nglobal_damping: " + yaml(c.global_damping) +
-                  "\nmaterial:\n  density: " + yaml(m.density) +
-                  "\n  youngs_modulus: " + yaml(m.youngs_modulus) +
-                  "\n  poisson_ratio: " + yaml(m.poisson_ratio) +
-                  "\n  restitution: " + yaml(c.restitution) +
-                  "\n  bond_damping: " + yaml(m.bond_damping) +
-                  "\ncontact:\n  friction: " + yaml(c.friction) +
-                  "\n  wall_friction: " + yaml(c.wall_friction) +
-                  "\nnumerics:\n  time_step: auto\n  time_step_safety: " + yaml(m.time_step_safety) +
-                  "\n";
+  std::string s =
+      "experiment: scene\nduration: " + yaml(c.duration) + "\ngravity: " + yaml(c.gravity) +
+      "\nglobal_damping: " + yaml(c.global_damping) + "\nmaterial:\n  density: " + yaml(m.density) +
+      "\n  youngs_modulus: " + yaml(m.youngs_modulus) +
+      "\n  poisson_ratio: " + yaml(m.poisson_ratio) + "\n  restitution: " + yaml(c.restitution) +
+      "\n  bond_damping: " + yaml(m.bond_damping) + "\ncontact:\n  friction: " + yaml(c.friction) +
+      "\n  wall_friction: " + yaml(c.wall_friction) +
+      "\nnumerics:\n  time_step: auto\n  time_step_safety: " + yaml(m.time_step_safety) + "\n";
   if (c.impact_speed > 0.0) s += "  impact_speed: " + yaml(c.impact_speed) + "\n";
   return s + "scene:\n";
 }
