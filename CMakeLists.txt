@@ -60,6 +60,7 @@ function(fiberdem_layer name)
 endfunction()
 
 fiberdem_layer(core)
+fiberdem_layer(analysis DEPS fiberdem_core)
 fiberdem_layer(contact DEPS fiberdem_core)
 fiberdem_layer(fiber DEPS fiberdem_core)
 fiberdem_layer(boundary DEPS fiberdem_core fiberdem_contact)
@@ -76,7 +77,7 @@ add_dependencies(fiberdem_version fiberdem_version_header)
 
 fiberdem_layer(io DEPS fiberdem_core fiberdem_fiber fiberdem_contact fiberdem_boundary
                yaml-cpp fiberdem_hdf5 spdlog::spdlog fmt::fmt)
-fiberdem_layer(drivers DEPS fiberdem_io fiberdem_fiber fiberdem_contact fiberdem_boundary fiberdem_core
+fiberdem_layer(drivers DEPS fiberdem_analysis fiberdem_io fiberdem_fiber fiberdem_contact fiberdem_boundary fiberdem_core
                fiberdem_version)
 if(TARGET fiberdem_drivers)
   add_dependencies(fiberdem_drivers fiberdem_version_header)

@@ -1,6 +1,9 @@
 #include "boundary/triaxial_box.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "contact/laws/tsuji_damping.h"
 
 namespace fiberdem {
 
@@ -48,8 +51,26 @@ double TriaxialBox::normal_force(BoxWall w) const {
 
 double TriaxialBox::lateral_stress() const {
   double sum = 0.0;
-  for (BoxWall w : kLateralWalls) sum += stress(w);
+  for (BoxWall w : kLateralWalls)
+    sum += stress(w);
   return 0.25 * sum;
+}
+
+double servo_damping_factor(double restitution) {
+  return 2.0 * std::sqrt(5.0 / 6.0) * std::abs(tsuji_beta_calibrated(restitution));
+}
+
+double TriaxialBox::contact_damping(BoxWall w, const ServoParams& servo) const {
+  const Wall& wl = wall(w);
+  if (!(wl.normal_stiffness > 0.0)) return 0.0;
+  return servo.damping_factor *
+         std::sqrt(static_cast<double>(wl.contacts) * servo.element_mass * wl.normal_stiffness);
+}
+
+double TriaxialBox::servo_gain(BoxWall w, const ServoParams& servo, double dt) const {
+  const Wall& wl = wall(w);
+  if (!(wl.normal_stiffness > 0.0)) return 0.0;
+  return servo.gain / (wl.normal_stiffness * dt + contact_damping(w, servo));
 }
 
 void TriaxialBox::update_velocities(const ServoParams& servo, double dt) {
@@ -59,17 +80,31 @@ void TriaxialBox::update_velocities(const ServoParams& servo, double dt) {
     double outward = 0.0;
     switch (control_[k]) {
       case WallControl::fixed:
-        outward = 0.0;
+        integral_[k] = 0.0;
         break;
       case WallControl::prescribed:
+        integral_[k] = 0.0;
         outward = -prescribed_[k];
         break;
       case WallControl::servo: {
+        if (!(wl.normal_stiffness > 0.0)) {
+          // Nothing to push against: close in at the cap, and forget the learnt drift.
+          integral_[k] = 0.0;
+          outward = -servo.max_speed;
+          break;
+        }
         const double error = normal_force(w) - servo.pressure * area(w);
-        outward = wl.normal_stiffness > 0.0
-                      ? servo.gain * error / (wl.normal_stiffness * dt)
-                      : -servo.max_speed;
-        outward = std::clamp(outward, -servo.max_speed, servo.max_speed);
+        const double stiff = wl.normal_stiffness * dt;
+        const double g = servo.gain / (stiff + contact_damping(w, servo));
+        const double proportional = g * error;
+        const double unclamped = proportional + integral_[k];
+        outward = std::clamp(unclamped, -servo.max_speed, servo.max_speed);
+        if (servo.integral_steps > 0.0 && outward == unclamped) {
+          // The fraction of the error the proportional part closes per step, over n_I.
+          const double closure = servo.gain * stiff / (stiff + contact_damping(w, servo));
+          integral_[k] = std::clamp(integral_[k] + proportional * closure / servo.integral_steps,
+                                    -servo.max_speed, servo.max_speed);
+        }
         break;
       }
     }

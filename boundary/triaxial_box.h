@@ -7,15 +7,33 @@
 // controlled to a target pressure or moved at a prescribed speed (the top during
 // compression).
 //
-// Servo (per wall, every step): the wall's normal speed outward is
-//     u = G (F_n - p A),   G = alpha / (K_c dt),   |u| <= u_max,
-// where F_n is the normal force the elements exert on the wall, A its current area, K_c
-// the summed normal stiffness of its contacts and alpha the gain: each
-// step closes the fraction alpha of the force error if the packing responds with
-// stiffness K_c. With no contacts (K_c = 0) the wall moves inward at u_max.
-// The default alpha = 0.01: with 0.5 the walls of a rubber-fiber packing chatter at the
-// two-step period (contacts respond through element inertia, not instantly), sitting at the
-// speed cap and 5 % off the target; 0.01 settles within 0.5 % (docs/physics.md).
+// Servo (per wall, every step): a proportional-integral controller of the wall's outward
+// normal speed,
+//     u = G e + v_I,   e = F_n - p A,   G = alpha / (K_c dt + C_c),   |u| <= u_max,
+//     v_I <- v_I + (alpha K_c dt / (K_c dt + C_c)) G e / n_I      (integral, |v_I| <= u_max)
+// where F_n is the normal force the elements exert on the wall, A its current area, K_c the
+// summed normal stiffness dF/d(delta) of its contacts and C_c their summed normal damping
+// coefficient dF/d(v). Why this G: moving the wall outward at u for one step changes the
+// contact force at once by -(K_c dt + C_c) u (the overlap shrinks by u dt, and the Tsuji
+// damping answers the wall speed immediately), so G closes the fraction alpha of the error
+// in one step if the elements behind do not move. The old G = alpha/(K_c dt) ignored C_c,
+// which for rubber at the automatic time step is ~10 K_c dt: the loop gain was alpha (1 + r)
+// with r = C_c/(K_c dt), unstable (two-step chatter) above alpha ~ 2/(1 + 2r) ~ 0.1, hence
+// the old default 0.01. With C_c in G every alpha in (0, 1] is stable for a wall on a rigid
+// backing (characteristic roots of e_{n+1} = (1 - alpha) e_n + alpha r/(1 + r) e_{n-1}:
+// |z| < 1), and elements that must move for the wall to come to rest slow the loop down but
+// do not destabilise it (tests/boundary/test_triaxial_servo.cpp).
+// The integral term is what makes the wall hold p while it has to move: during compression
+// the lateral walls move out at a steady speed u_s, which a proportional servo only gets from
+// a steady error e = u_s/G (8 % of p on the smoke test at 2/s); v_I learns u_s over n_I
+// loop time constants (default 50: slow against the loop, so it adds no oscillation) and the
+// error averages to zero. The integral is reset while a wall has no contact (it then moves in
+// at u_max) and is not updated while u is at the cap (no wind-up).
+// C_c is not summed by the wall pass; it is estimated from K_c: a wall contact of stiffness
+// S on an element of mass m has c = c_d sqrt(S m), c_d = 2 sqrt(5/6) |beta| (Tsuji), so for
+// n contacts of one element mass sum c = c_d sqrt(m) sum sqrt(S) <= c_d sqrt(n m K_c)
+// (Cauchy-Schwarz; equality when the stiffnesses are equal) -- an upper bound, which only
+// makes the servo slightly gentler.
 #pragma once
 
 #include <array>
@@ -27,14 +45,20 @@
 namespace fiberdem {
 
 enum class BoxWall : int { bottom = 0, top = 1, x_min = 2, x_max = 3, y_min = 4, y_max = 5 };
-inline constexpr std::array<BoxWall, 4> kLateralWalls{BoxWall::x_min, BoxWall::x_max, BoxWall::y_min,
-                                                     BoxWall::y_max};
+inline constexpr std::array<BoxWall, 4> kLateralWalls{BoxWall::x_min, BoxWall::x_max,
+                                                      BoxWall::y_min, BoxWall::y_max};
 
 struct ServoParams {
-  double pressure = 0.0;   ///< target normal stress p, Pa
-  double gain = 0.01;      ///< alpha, (0, 1]
-  double max_speed = 0.0;  ///< u_max, m/s
+  double pressure = 0.0;         ///< target normal stress p, Pa
+  double gain = 0.5;             ///< alpha, (0, 1]
+  double max_speed = 0.0;        ///< u_max, m/s
+  double damping_factor = 0.0;   ///< c_d = 2 sqrt(5/6) |beta| of the wall contacts, -
+  double element_mass = 0.0;     ///< m of the elements (one size in a packing), kg
+  double integral_steps = 50.0;  ///< n_I, loop time constants of the integral; 0 = off
 };
+
+/// c_d of ServoParams for Tsuji damping of restitution e: 2 sqrt(5/6) |beta(e)|.
+double servo_damping_factor(double restitution);
 
 enum class WallControl { fixed, servo, prescribed };
 
@@ -59,6 +83,12 @@ class TriaxialBox {
 
   /// Sets every wall's velocity for the coming step from the forces of the last pass.
   void update_velocities(const ServoParams& servo, double dt);
+  /// The proportional gain G = alpha/(K_c dt + C_c) of a wall now, (m/s)/N; 0 without contact.
+  double servo_gain(BoxWall w, const ServoParams& servo, double dt) const;
+  /// Estimated summed normal damping coefficient C_c of a wall's contacts now, N s/m.
+  double contact_damping(BoxWall w, const ServoParams& servo) const;
+  /// The integral part v_I of a servo wall's speed (outward), m/s.
+  double integral_speed(BoxWall w) const { return integral_[static_cast<int>(w)]; }
 
   /// Current extent of the box along x, y, z (distance between opposite walls), m.
   Vec3 size() const;
@@ -76,6 +106,7 @@ class TriaxialBox {
   std::vector<Wall>& walls_;
   std::array<WallControl, 6> control_{};
   std::array<double, 6> prescribed_{};
+  std::array<double, 6> integral_{};
 };
 
 }  // namespace fiberdem

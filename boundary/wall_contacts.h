@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "boundary/wall.h"
@@ -31,6 +32,10 @@ class WallContacts {
   /// Adds wall forces to the elements and fills each wall's force/stiffness/contacts.
   template <class Model>
   void compute(ElementStore& store, std::vector<Wall>& walls, const Model& model, double dt);
+
+  /// Follows a reordering of the store: the history of new element k is that of old
+  /// element order[k] (core/reorder.h), so springs survive the permutation.
+  void permute(const std::vector<std::uint32_t>& order);
 
   /// Touching (element, wall, end) contacts after the last compute().
   std::size_t active_count() const;
@@ -75,24 +80,30 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t slot = static_cast<std::size_t>(e) * nw + w;
-      const PlaneContacts pc = segment_plane(c, walls[w].plane);
+      // Centre farther from the plane than the half length plus the radius: neither end
+      // can touch (most element-wall pairs of a box); skip the geometry.
+      const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
+      const bool near = height <= c.half_length + c.radius;
       bool touched[2] = {false, false};
       Vec3 on_wall = Vec3::Zero();
-      const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
-      for (int k = 0; k < pc.count; ++k) {
-        const std::size_t h = 2 * slot + static_cast<std::size_t>(pc.end[k]);
-        const ContactGeometry& g = pc.contact[k];
-        const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
-                                                      walls[w].velocity, Vec3::Zero());
-        const PairState state = touching_[h] ? state_[h] : PairState{};
-        const auto r = model.force(g, motion, state, mass[k], dt);
-        state_[h] = r.state;
-        normal_force_[h] = r.normal_force;
-        stiffness_[h] = r.normal_stiffness;
-        touched[pc.end[k]] = true;
-        f += r.force_on_i;
-        t += r.torque_on_i;
-        on_wall -= r.force_on_i;
+      if (near) {
+        const PlaneContacts pc = segment_plane(c, walls[w].plane);
+        const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
+        for (int k = 0; k < pc.count; ++k) {
+          const std::size_t h = 2 * slot + static_cast<std::size_t>(pc.end[k]);
+          const ContactGeometry& g = pc.contact[k];
+          const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
+                                                        walls[w].velocity, Vec3::Zero());
+          const PairState state = touching_[h] ? state_[h] : PairState{};
+          const auto r = model.force(g, motion, state, mass[k], dt);
+          state_[h] = r.state;
+          normal_force_[h] = r.normal_force;
+          stiffness_[h] = r.normal_stiffness;
+          touched[pc.end[k]] = true;
+          f += r.force_on_i;
+          t += r.torque_on_i;
+          on_wall -= r.force_on_i;
+        }
       }
       for (int end = 0; end < 2; ++end) {
         const std::size_t h = 2 * slot + static_cast<std::size_t>(end);

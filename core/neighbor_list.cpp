@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include "core/parallel.h"
+#include "core/segment_distance.h"
 
 namespace fiberdem {
 
@@ -14,8 +15,19 @@ inline double bound_radius(const ElementStore& s, std::size_t i) {
   return s.half_length[i] + s.radius[i];
 }
 
+// Axis end of element i (sign -1: lower end, +1: upper end).
 inline Vec3 axis_end(const ElementStore& s, std::size_t i, double sign) {
   return s.position[i] + (sign * s.half_length[i]) * body_axis(s.orientation[i]);
+}
+
+// Whether a pair is a candidate: axis segments closer than r_i + r_j + skin. The
+// relative margin 1e-6 covers the error of segment_distance_squared for nearly parallel
+// segments (< L sqrt(eps) ~ 1e-8 L, core/segment_distance.h); a pair admitted in excess
+// costs only a geometry call.
+inline bool within_reach(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1,
+                         double reach) {
+  const double limit = reach * (1.0 + 1e-6);
+  return segment_distance_squared(a0, a1, b0, b1) <= limit * limit;
 }
 
 }  // namespace
@@ -41,12 +53,16 @@ std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& s) {
 
 std::vector<ElementPair> all_pairs_within(const ElementStore& s, double skin) {
   const std::vector<std::uint32_t> excl = contact_exclusion_end(s);
+  std::vector<Vec3> lower(s.size()), upper(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    lower[i] = axis_end(s, i, -1.0);
+    upper[i] = axis_end(s, i, 1.0);
+  }
   std::vector<ElementPair> out;
   for (std::size_t i = 0; i < s.size(); ++i)
     for (std::size_t j = i + 1; j < s.size(); ++j) {
       if (s.fiber[i] == s.fiber[j] && j < excl[i]) continue;
-      const double reach = bound_radius(s, i) + bound_radius(s, j) + skin;
-      if ((s.position[i] - s.position[j]).squaredNorm() <= reach * reach)
+      if (within_reach(lower[i], upper[i], lower[j], upper[j], s.radius[i] + s.radius[j] + skin))
         out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
     }
   return out;
@@ -54,6 +70,7 @@ std::vector<ElementPair> all_pairs_within(const ElementStore& s, double skin) {
 
 void NeighborList::build(const ElementStore& s, double skin) {
   skin_ = skin;
+  stale_ = false;
   ++builds_;
   const std::size_t n = s.size();
   end_a_.resize(n);
@@ -76,9 +93,11 @@ void NeighborList::build(const ElementStore& s, double skin) {
   double edge = 2.0 * max_bound + skin;
   const Vec3 span = (hi - lo).cwiseMax(Vec3::Constant(edge));
   const double max_cells = std::max<double>(27.0, 8.0 * static_cast<double>(n));
-  while ((span / edge).array().ceil().prod() > max_cells) edge *= 1.26;
+  while ((span / edge).array().ceil().prod() > max_cells)
+    edge *= 1.26;
   std::array<long, 3> dims{};
-  for (int d = 0; d < 3; ++d) dims[d] = std::max(1L, static_cast<long>(std::ceil(span[d] / edge)));
+  for (int d = 0; d < 3; ++d)
+    dims[d] = std::max(1L, static_cast<long>(std::ceil(span[d] / edge)));
   const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
   auto cell_coord = [&](const Vec3& x, int d) {
     return std::clamp(static_cast<long>((x[d] - lo[d]) / edge), 0L, dims[d] - 1);
@@ -93,27 +112,32 @@ void NeighborList::build(const ElementStore& s, double skin) {
         (cell_coord(x, 2) * dims[1] + cell_coord(x, 1)) * dims[0] + cell_coord(x, 0));
     ++cell_start_[cell_of_[i] + 1];
   }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 0; c < cells; ++c)
+    cell_start_[c + 1] += cell_start_[c];
   cell_elements_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_elements_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    cell_elements_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 
-  const std::vector<std::uint32_t> excl = contact_exclusion_end(s);
+  excl_ = contact_exclusion_end(s);
+  const std::vector<std::uint32_t>& excl = excl_;
   const int threads = parallel_worth(static_cast<std::ptrdiff_t>(n)) ? omp_get_max_threads() : 1;
   thread_pairs_.resize(static_cast<std::size_t>(threads));
+  thread_found_.resize(static_cast<std::size_t>(threads));
   // Each thread takes a contiguous block of elements i (static schedule), so concatenating
   // the thread buffers in thread order gives pairs sorted by i on any thread count.
 #pragma omp parallel num_threads(threads)
   {
     std::vector<ElementPair>& mine = thread_pairs_[static_cast<std::size_t>(omp_get_thread_num())];
     mine.clear();
-    std::vector<std::uint32_t> found;
+    std::vector<std::uint32_t>& found =
+        thread_found_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const Vec3& xi = s.position[i];
+      const Vec3 &ai = end_a_[i], &bi = end_b_[i];
+      const double bi_radius = bound_radius(s, i), ri = s.radius[i];
       const long cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
       found.clear();
       for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
@@ -124,12 +148,16 @@ void NeighborList::build(const ElementStore& s, double skin) {
               const std::uint32_t j = cell_elements_[k];
               if (j <= i) continue;
               if (s.fiber[i] == s.fiber[j] && j < excl[i]) continue;
-              const double reach = bound_radius(s, i) + bound_radius(s, j) + skin;
-              if ((s.position[j] - xi).squaredNorm() <= reach * reach) found.push_back(j);
+              // Bounding spheres first (cheap), then the axis segments.
+              const double reach = bi_radius + bound_radius(s, j) + skin;
+              if ((s.position[j] - xi).squaredNorm() > reach * reach) continue;
+              if (within_reach(ai, bi, end_a_[j], end_b_[j], ri + s.radius[j] + skin))
+                found.push_back(j);
             }
           }
       std::sort(found.begin(), found.end());
-      for (std::uint32_t j : found) mine.push_back({static_cast<std::uint32_t>(i), j});
+      for (std::uint32_t j : found)
+        mine.push_back({static_cast<std::uint32_t>(i), j});
     }
   }
   for (int t = 0; t < threads; ++t)
@@ -141,17 +169,18 @@ void NeighborList::build(const ElementStore& s, double skin) {
     ++element_slot_offsets_[p.i + 1];
     ++element_slot_offsets_[p.j + 1];
   }
-  for (std::size_t e = 0; e < n; ++e) element_slot_offsets_[e + 1] += element_slot_offsets_[e];
+  for (std::size_t e = 0; e < n; ++e)
+    element_slot_offsets_[e + 1] += element_slot_offsets_[e];
   element_slots_.resize(element_slot_offsets_[n]);
-  std::vector<std::size_t> fill(element_slot_offsets_.begin(), element_slot_offsets_.end() - 1);
+  slot_fill_.assign(element_slot_offsets_.begin(), element_slot_offsets_.end() - 1);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    element_slots_[fill[pairs_[k].i]++] = static_cast<std::uint32_t>(k);
-    element_slots_[fill[pairs_[k].j]++] = static_cast<std::uint32_t>(k);
+    element_slots_[slot_fill_[pairs_[k].i]++] = static_cast<std::uint32_t>(k);
+    element_slots_[slot_fill_[pairs_[k].j]++] = static_cast<std::uint32_t>(k);
   }
 }
 
 bool NeighborList::needs_rebuild(const ElementStore& s) const {
-  if (builds_ == 0 || s.size() != end_a_.size()) return true;
+  if (builds_ == 0 || stale_ || s.size() != end_a_.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());

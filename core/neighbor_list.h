@@ -1,11 +1,14 @@
 // Broad phase: a cell list feeding a Verlet (neighbor) list of candidate element pairs.
 //
-// Each element is bounded by the sphere of radius b = Lc/2 + r about its centre; a pair is a
-// candidate when |x_i - x_j| <= b_i + b_j + skin. The list stays valid until some element
-// has moved one of its axis ends by more than skin/2 since the build (the distance between
-// two rigid segments changes by at most the largest end displacement, so no pair can come
-// into contact unseen before that). Cells have edge >= 2 max(b) + skin, so candidates are in
-// the 27 surrounding cells.
+// Each element is bounded by the sphere of radius b = Lc/2 + r about its centre. A pair is
+// a candidate when the axis segments are closer than r_i + r_j + skin; bounding spheres
+// within b_i + b_j + skin are tested first (cheap) and fix the cell size. For elongated
+// elements the segment test lists several times fewer pairs than the bounding spheres
+// (docs/benchmarks.md). The list stays valid until some element has moved one of its
+// axis ends by more than skin/2 since the build (the distance between two segments
+// changes by at most the largest end displacement, so no pair can come into contact
+// unseen before that). Cells have edge >= 2 max(b) + skin, so candidates are in the 27
+// surrounding cells.
 //
 // The list is a half list (i < j), sorted by i then j, built in a deterministic order on
 // any number of threads. Pairs of one fiber that physics excludes are never listed:
@@ -33,6 +36,9 @@ class NeighborList {
   /// True when some element moved an axis end more than skin/2 since the last build,
   /// or the store changed size.
   bool needs_rebuild(const ElementStore& store) const;
+  /// Makes the next update() rebuild (after the store was reordered: the saved axis ends
+  /// belong to the old indices).
+  void invalidate() { stale_ = true; }
   /// Rebuilds when needed; returns true if it rebuilt.
   bool update(const ElementStore& store, double skin);
 
@@ -50,16 +56,21 @@ class NeighborList {
   std::vector<Vec3> end_a_, end_b_;  ///< axis ends at the last build
   double skin_ = 0.0;
   std::uint64_t builds_ = 0;
+  bool stale_ = false;
   // Scratch reused across builds (no allocation once sizes settle).
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_elements_;
+  std::vector<std::uint32_t> fill_, excl_;
+  std::vector<std::size_t> slot_fill_;
   std::vector<std::vector<ElementPair>> thread_pairs_;
+  std::vector<std::vector<std::uint32_t>> thread_found_;
 };
 
 /// For element i, the first element index after i (in its fiber) that it may contact;
 /// pairs (i, j) of one fiber with j below it are excluded. Size = store.size().
 std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& store);
 
-/// Reference broad phase: every non-excluded pair within b_i + b_j + skin, by brute force.
+/// Reference broad phase: every non-excluded pair whose axis segments are within
+/// r_i + r_j + skin, by brute force over all pairs.
 std::vector<ElementPair> all_pairs_within(const ElementStore& store, double skin);
 
 }  // namespace fiberdem

@@ -1,10 +1,10 @@
 // The fiberdem command line (shared design: interface.md, "Command line").
 // Exit status: 0 success, 2 bad input (the message names file, key, value and rule),
 // 1 a run that failed after it started (its partial result file stays readable).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -35,6 +35,21 @@ int run_command(const std::string& config_path, const std::vector<std::string>& 
   const RunSummary s = config.experiment == ExperimentKind::scene
                            ? run_scene_experiment(config, options)
                            : run_triaxial_experiment(config, options);
+  if (config.experiment == ExperimentKind::triaxial) {
+    // The run's own analysis (/analysis/*, docs/analysis.md). The result is complete
+    // without it, so a failure here is a warning and `fiberdem analyze` can redo it.
+    try {
+      const FileAnalysis a = analyze_result_file(s.result_path);
+      if (!a.error.empty()) {
+        spdlog::warn("analysis of {} failed: {}", s.result_path, a.error);
+      } else if (a.analyzed) {
+        spdlog::info("analysis: c = {:.3g} +- {:.2g}, regime {}", a.result.fit.c,
+                     a.result.fit.c_stderr, analysis::regime_name(a.result.regime));
+      }
+    } catch (const std::exception& e) {
+      spdlog::warn("analysis of {} failed: {}", s.result_path, e.what());
+    }
+  }
   std::printf("%s\n", s.result_path.c_str());
   return 0;
 }
@@ -54,13 +69,35 @@ int check_command(const std::string& config_path, const std::vector<std::string>
   return 0;
 }
 
+// The analysis settings of `analyze` and `sweep` (docs/analysis.md).
+void add_analysis_options(CLI::App* app, analysis::AnalysisOptions& o) {
+  app->add_option("--fit-min-strain", o.window.strain_min,
+                  "Power-law fit window start, strain (default 0.05)");
+  app->add_option("--fit-max-strain", o.window.strain_max,
+                  "Power-law fit window end, strain (default: the last sample)");
+  app->add_option("--yield-max-c", o.thresholds.yield_max_c,
+                  "c below this is yielding (default 0.25)");
+  app->add_option("--hardening-min-c", o.thresholds.hardening_min_c,
+                  "c above this is hardening (default 1.25)");
+}
+
+void check_analysis_options(const analysis::AnalysisOptions& o) {
+  if (!(o.window.strain_min < o.window.strain_max))
+    throw ConfigError("--fit-min-strain", "--fit-min-strain", std::to_string(o.window.strain_min),
+                      "must be below --fit-max-strain");
+  if (!(o.thresholds.yield_max_c <= o.thresholds.hardening_min_c))
+    throw ConfigError("--yield-max-c", "--yield-max-c", std::to_string(o.thresholds.yield_max_c),
+                      "must not exceed --hardening-min-c");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // Logs go to standard error; standard output carries results (the result path, tables).
   spdlog::set_default_logger(spdlog::stderr_color_mt("fiberdem"));
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
-  CLI::App app{"fiberdem: DEM of flexible fiber packings (sphero-cylinder chains with elastic bonds)"};
+  CLI::App app{
+      "fiberdem: DEM of flexible fiber packings (sphero-cylinder chains with elastic bonds)"};
   app.require_subcommand(0, 1);
   bool show_version = false;
   app.add_flag("--version", show_version, "Print the version and git hash");
@@ -69,6 +106,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   int threads = 0, jobs = 0;
   bool force = false, quiet = false, resume = false;
+  analysis::AnalysisOptions analysis_options;
 
   CLI::App* run = app.add_subcommand("run", "Run an experiment file");
   run->add_option("config", config_path, "Experiment YAML file")->required();
@@ -83,15 +121,22 @@ int main(int argc, char** argv) {
   CLI::App* sweep = app.add_subcommand("sweep", "Run every case of a sweep file");
   sweep->add_option("sweep", sweep_path, "Sweep YAML file")->required();
   sweep->add_option("--out", out_dir, "Output folder (default: <output.directory>/<sweep name>)");
-  sweep->add_option("--jobs", jobs, "Cases run at once (default: 1)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--jobs", jobs, "Cases run at once (default: 1)")
+      ->check(CLI::NonNegativeNumber);
   sweep->add_option("--shard", shard, "Run only shard I of N (I in 1..N), e.g. --shard 2/8")
       ->type_name("I/N");
   sweep->add_flag("--resume", resume, "Skip cases whose result file is complete");
   sweep->add_flag("--quiet", quiet, "No progress line");
+  sweep
+      ->add_option("--threads", threads,
+                   "OpenMP threads per case (default: the machine's cores / jobs)")
+      ->check(CLI::NonNegativeNumber);
+  add_analysis_options(sweep, analysis_options);
 
   CLI::App* analyze = app.add_subcommand("analyze", "Analyse a result file or a folder of them");
   analyze->add_option("result", analyze_path, "RESULT.h5 or a folder")->required();
   analyze->add_option("--csv", csv_path, "Also write the table to this CSV file");
+  add_analysis_options(analyze, analysis_options);
 
   CLI::App* check = app.add_subcommand("check", "Validate a file and print derived quantities");
   check->add_option("config", config_path, "Experiment or sweep YAML file")->required();
@@ -112,8 +157,24 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(config_path, overrides, force, {out_dir, threads, quiet});
     if (*check) return check_command(config_path, overrides, force);
-    if (*sweep) return sweep_command({sweep_path, out_dir, jobs, shard, resume, quiet, argv[0]});
-    if (*analyze) return analyze_command(analyze_path, csv_path);
+    if (*sweep) {
+      SweepOptions o;
+      o.sweep_path = sweep_path;
+      o.output_directory = out_dir;
+      o.jobs = jobs;
+      o.threads = threads;
+      o.shard = shard;
+      o.resume = resume;
+      o.quiet = quiet;
+      o.argv0 = argv[0];
+      o.analysis = analysis_options;
+      check_analysis_options(analysis_options);
+      return sweep_command(o);
+    }
+    if (*analyze) {
+      check_analysis_options(analysis_options);
+      return analyze_command(analyze_path, csv_path, analysis_options);
+    }
     std::fputs(app.help().c_str(), stdout);
     return 0;
   } catch (const ConfigError& e) {

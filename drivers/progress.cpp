@@ -17,10 +17,14 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(bool quiet, double interval)
-    : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0), interval_(interval),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : quiet_(quiet),
+      tty_(isatty(fileno(stderr)) != 0),
+      interval_(interval),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
-void Progress::update(double fraction, std::uint64_t steps, const std::string& detail) {
+void Progress::update(double fraction, std::uint64_t steps, const std::string& detail,
+                      bool eta_is_bound) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_last = std::chrono::duration<double>(now - last_).count();
@@ -29,8 +33,9 @@ void Progress::update(double fraction, std::uint64_t steps, const std::string& d
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0 ? steps / elapsed : 0.0;
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : NAN;
-  const std::string line = fmt::format("{:5.1f}%  {}  {:.0f} steps/s  ETA {}", 100.0 * fraction,
-                                       detail, rate, format_duration(eta));
+  const std::string line =
+      fmt::format("{:5.1f}%  {}  {:.0f} steps/s  ETA {}{}", 100.0 * fraction, detail, rate,
+                  eta_is_bound ? "<= " : "", format_duration(eta));
   if (tty_)
     std::fprintf(stderr, "\r%-79s", line.c_str());
   else
@@ -43,8 +48,8 @@ void Progress::finish(std::uint64_t steps, const std::string& detail) {
   if (quiet_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const std::string line = fmt::format("100.0%  {}  {} steps in {}", detail, steps,
-                                       format_duration(elapsed));
+  const std::string line =
+      fmt::format("100.0%  {}  {} steps in {}", detail, steps, format_duration(elapsed));
   if (tty_ && printed_)
     std::fprintf(stderr, "\r%-79s\n", line.c_str());
   else

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/integrator.h"
+#include "core/reorder.h"
 #include "fiber/bond_pass.h"
 #include "fiber/fiber_builder.h"
 #include "io/config_error.h"
@@ -12,6 +13,12 @@ namespace fiberdem {
 
 namespace {
 
+template <class T>
+void permute_in_place(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+  std::vector<T> scratch;
+  permute(values, order, scratch);
+}
+
 // Places the fibers of a scene into the store and returns the rest flag of each fiber.
 std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementStore& s) {
   std::vector<std::uint8_t> rest_straight;
@@ -19,11 +26,11 @@ std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementS
     const SceneFiber& sf = c.scene.fibers[k];
     const std::size_t fiber =
         sf.nodes.empty()
-            ? add_straight_fiber(s, *sf.start, *sf.end, sf.diameter,
-                                 sf.elements > 0 ? sf.elements
-                                                 : auto_element_count((*sf.end - *sf.start).norm() /
-                                                                      sf.diameter),
-                                 c.material.density)
+            ? add_straight_fiber(
+                  s, *sf.start, *sf.end, sf.diameter,
+                  sf.elements > 0 ? sf.elements
+                                  : auto_element_count((*sf.end - *sf.start).norm() / sf.diameter),
+                  c.material.density)
             : add_polyline_fiber(s, sf.nodes, sf.diameter, c.material.density);
     rest_straight.push_back(sf.rest_straight ? 1 : 0);
     const std::size_t first = s.first[fiber], last = s.first[fiber + 1];
@@ -44,8 +51,10 @@ std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementS
       s.velocity[first + e].setZero();
       s.angular_velocity[first + e].setZero();
     }
-    for (const SceneLoad& l : sf.forces) s.external_force[first + l.element] += l.value;
-    for (const SceneLoad& l : sf.torques) s.external_torque[first + l.element] += l.value;
+    for (const SceneLoad& l : sf.forces)
+      s.external_force[first + l.element] += l.value;
+    for (const SceneLoad& l : sf.torques)
+      s.external_torque[first + l.element] += l.value;
   }
   return rest_straight;
 }
@@ -64,8 +73,10 @@ double expected_impact_speed(const ExperimentConfig& c, const ElementStore& s,
     lo = lo.cwiseMin(s.position[i]);
     hi = hi.cwiseMax(s.position[i]);
   }
-  for (const SceneWall& w : c.scene.walls) v = std::max(v, w.velocity.norm());
-  for (const Wall& w : walls) v = std::max(v, w.velocity.norm());
+  for (const SceneWall& w : c.scene.walls)
+    v = std::max(v, w.velocity.norm());
+  for (const Wall& w : walls)
+    v = std::max(v, w.velocity.norm());
   if (s.size() > 0) v = std::max(v, std::sqrt(2.0 * c.gravity.norm() * (hi - lo).norm()));
   return v;
 }
@@ -83,9 +94,9 @@ TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s
   if (s.size() > 0) {
     limits.push_back({"Rayleigh", rayleigh_time(r_min, m.density, shear_modulus, m.poisson_ratio)});
     const double e_eff = m.youngs_modulus / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    limits.push_back({"Hertz contact duration",
-                      hertz_contact_duration(0.5 * m_min, 0.5 * r_min, e_eff,
-                                             expected_impact_speed(c, s, walls))});
+    limits.push_back(
+        {"Hertz contact duration", hertz_contact_duration(0.5 * m_min, 0.5 * r_min, e_eff,
+                                                          expected_impact_speed(c, s, walls))});
   }
   TimeStepChoice choice = choose_time_step(limits, c.numerics.time_step_safety);
   if (!c.numerics.time_step && c.output.sample_time) {
@@ -111,7 +122,8 @@ TimeStepChoice select_time_step(const ExperimentConfig& c, const ElementStore& s
 
 double default_neighbor_skin(const ElementStore& s) {
   double r_min = 0.0;
-  for (std::size_t i = 0; i < s.size(); ++i) r_min = i == 0 ? s.radius[i] : std::min(r_min, s.radius[i]);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    r_min = i == 0 ? s.radius[i] : std::min(r_min, s.radius[i]);
   return 0.5 * r_min;
 }
 
@@ -124,7 +136,8 @@ std::uint64_t steps_for(double duration, double dt) {
 SimulationSetup scene_setup(const ExperimentConfig& c) {
   SimulationSetup setup;
   setup.rest_straight = build_scene_fibers(c, setup.elements);
-  for (const SceneWall& w : c.scene.walls) setup.walls.push_back(Wall{{w.point, w.normal}, w.velocity});
+  for (const SceneWall& w : c.scene.walls)
+    setup.walls.push_back(Wall{{w.point, w.normal}, w.velocity});
   return setup;
 }
 
@@ -147,34 +160,78 @@ Simulation::Simulation(const ExperimentConfig& config, SimulationSetup setup)
   compute_forces();
 }
 
+void Simulation::reorder_fibers() {
+  const std::vector<std::uint32_t> order = fiber_morton_order(elements_);
+  permute_elements(elements_, order);
+  // Bonds are indexed by their lower element and whole fibers moved, so the same order
+  // applies (the unused entry of each fiber's last element stays last in its fiber).
+  permute_in_place(bonds_.active, order);
+  permute_in_place(bonds_.params, order);
+  permute_in_place(bonds_.rest_rotation, order);
+  permute_in_place(bonds_.force_on_lower, order);
+  permute_in_place(bonds_.torque_on_lower, order);
+  permute_in_place(bonds_.torque_on_upper, order);
+  permute_in_place(bonds_.axial_force, order);
+  permute_in_place(bonds_.energy, order);
+  wall_contacts_.permute(order);
+  // Pair history is keyed by stable ids: the rebuild at the next force pass remaps it.
+  neighbors_.invalidate();
+  last_reorder_ = steps_;
+  ++reorders_;
+}
+
 void Simulation::compute_forces() {
+  Clock::time_point t = Clock::now();
+  if (reorder_interval_ > 0 && steps_ - last_reorder_ >= reorder_interval_ &&
+      neighbors_.needs_rebuild(elements_)) {
+    reorder_fibers();
+    t = lap(t, times_.reorder);
+  }
   elements_.clear_forces();
   add_body_forces(elements_, config_.gravity, global_damping_);
+  t = lap(t, times_.body);
   compute_bonds(elements_, bonds_);
-  if (neighbors_.update(elements_, skin_)) contacts_.on_rebuild(elements_, neighbors_);
+  t = lap(t, times_.bonds);
+  if (neighbors_.update(elements_, skin_)) {
+    contacts_.on_rebuild(elements_, neighbors_);
+    ++times_.rebuilds;
+  }
+  t = lap(t, times_.broad_phase);
   contacts_.compute(elements_, neighbors_, element_model_, time_step_.time_step);
+  t = lap(t, times_.contacts);
   wall_contacts_.compute(elements_, walls_, wall_model_, time_step_.time_step);
+  lap(t, times_.walls);
 }
 
 void Simulation::step() {
   const double dt = time_step_.time_step;
+  Clock::time_point t = Clock::now();
   kick(elements_, 0.5 * dt);
   drift(elements_, dt);
   move_walls(walls_, dt);
+  lap(t, times_.integration);
   compute_forces();
+  t = Clock::now();
   kick(elements_, 0.5 * dt);
+  lap(t, times_.integration);
   ++steps_;
+  ++times_.steps;
   time_ = static_cast<double>(steps_) * dt;  // no accumulated round-off in the clock
 }
 
 void Simulation::advance(double duration) {
   const std::uint64_t n = steps_for(duration, time_step_.time_step);
-  for (std::uint64_t k = 0; k < n; ++k) step();
+  for (std::uint64_t k = 0; k < n; ++k)
+    step();
 }
 
-double Simulation::kinetic_energy() const { return fiberdem::kinetic_energy(elements_); }
+double Simulation::kinetic_energy() const {
+  return fiberdem::kinetic_energy(elements_);
+}
 
-double Simulation::bond_energy() const { return fiberdem::bond_energy(bonds_); }
+double Simulation::bond_energy() const {
+  return fiberdem::bond_energy(bonds_);
+}
 
 double Simulation::gravity_energy() const {
   double e = 0.0;

@@ -6,6 +6,7 @@
 // scene fiber k is store index elements().first[k] + e.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 
@@ -32,6 +33,24 @@ struct SimulationSetup {
 /// The set-up of a scene experiment: its fibers (fixed elements, loads, initial motion)
 /// and walls.
 SimulationSetup scene_setup(const ExperimentConfig& config);
+
+/// Wall-clock seconds spent in each part of the step loop since the last reset (cheap:
+/// a steady_clock read between parts, ~7 per step). For benchmarks and run provenance only:
+/// no result depends on them.
+struct PhaseTimes {
+  double integration = 0.0;    ///< kick, drift, kick and wall motion
+  double body = 0.0;           ///< clearing forces, body loads and damping
+  double bonds = 0.0;          ///< bond pass
+  double broad_phase = 0.0;    ///< neighbor-list check, rebuilds and the history remap
+  double contacts = 0.0;       ///< element-element contact pass
+  double walls = 0.0;          ///< element-wall contact pass
+  double reorder = 0.0;        ///< spatial reordering of the fibers
+  std::uint64_t steps = 0;     ///< steps timed
+  std::uint64_t rebuilds = 0;  ///< neighbor-list builds during them
+  double total() const {
+    return integration + body + bonds + broad_phase + contacts + walls + reorder;
+  }
+};
 
 class Simulation {
  public:
@@ -67,6 +86,19 @@ class Simulation {
   double global_damping() const { return global_damping_; }
   void set_global_damping(double gamma) { global_damping_ = gamma; }
 
+  /// Reorders whole fibers along a Morton curve of their centroids (core/reorder.h) every
+  /// `steps` steps, at the first neighbor-list rebuild due after that many (0 = never,
+  /// the default). Store indices change; elements().id stays with each element, and
+  /// bonds, wall-contact and pair-contact histories follow.
+  void set_reorder_interval(std::uint64_t steps) { reorder_interval_ = steps; }
+  /// Reorders now (see above) and makes the neighbor list rebuild at the next force pass.
+  void reorder_fibers();
+  std::uint64_t reorders() const { return reorders_; }
+
+  /// Time spent per phase since construction or the last reset_phase_times().
+  const PhaseTimes& phase_times() const { return times_; }
+  void reset_phase_times() { times_ = PhaseTimes{}; }
+
   /// Kinetic energy now, J.
   double kinetic_energy() const;
   /// Elastic energy of the bonds at the last force evaluation, J.
@@ -77,6 +109,13 @@ class Simulation {
 
  private:
   void compute_forces();
+  using Clock = std::chrono::steady_clock;
+  /// Adds the time since `since` to `slot` and returns now.
+  static Clock::time_point lap(Clock::time_point since, double& slot) {
+    const Clock::time_point now = Clock::now();
+    slot += std::chrono::duration<double>(now - since).count();
+    return now;
+  }
 
   ExperimentConfig config_;
   ElementStore elements_;
@@ -91,6 +130,8 @@ class Simulation {
   TimeStepChoice time_step_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
+  PhaseTimes times_;
+  std::uint64_t reorder_interval_ = 0, last_reorder_ = 0, reorders_ = 0;
 };
 
 /// Verlet skin used by default: half the smallest element radius, m.

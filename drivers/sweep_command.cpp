@@ -4,16 +4,23 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <spdlog/spdlog.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
+#include "analysis/replica_aggregate.h"
+#include "drivers/analyze_command.h"
 #include "io/config_error.h"
 #include "io/config_parser.h"
+#include "io/h5_file.h"
+#include "io/result_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -30,7 +37,8 @@ std::string safe_token(const std::string& text) {
     else if (!out.empty() && out.back() != '_')
       out += '_';
   }
-  while (!out.empty() && out.back() == '_') out.pop_back();
+  while (!out.empty() && out.back() == '_')
+    out.pop_back();
   return out.empty() ? "x" : out;
 }
 
@@ -50,7 +58,8 @@ struct RunningCase {
 std::vector<SweepCase> expand_sweep(const SweepConfig& sweep, std::uint64_t base_seed) {
   std::vector<SweepCase> cases;
   std::size_t points = 1;
-  for (const auto& [key, values] : sweep.vary) points *= values.size();
+  for (const auto& [key, values] : sweep.vary)
+    points *= values.size();
   for (std::size_t p = 0; p < points; ++p) {
     std::vector<std::pair<std::string, std::string>> values;
     std::size_t rest = p;
@@ -69,6 +78,8 @@ std::vector<SweepCase> expand_sweep(const SweepConfig& sweep, std::uint64_t base
     for (int r = 0; r < sweep.replicas; ++r) {
       SweepCase c;
       c.index = cases.size();
+      c.replica = r;
+      c.point = p;
       c.values = values;
       c.seed = base_seed + static_cast<std::uint64_t>(r);
       c.name = fmt::format("{}_seed-{}", stem, c.seed);
@@ -106,17 +117,172 @@ std::string format_sweep_plan(const SweepConfig& sweep) {
   const auto cases = expand_sweep(sweep, base.seed);
   std::string out = fmt::format("sweep '{}' over {}: {} cases ({} replicas)\n", sweep.name,
                                 sweep.base, cases.size(), sweep.replicas);
-  for (const SweepCase& c : cases) out += "  " + c.name + "\n";
+  for (const SweepCase& c : cases)
+    out += "  " + c.name + "\n";
   return out;
+}
+
+std::string case_error_from_log(const std::string& log_text) {
+  std::istringstream in(log_text);
+  std::string line, last, last_fiberdem;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+      line.pop_back();
+    if (line.empty()) continue;
+    last = line;
+    if (line.rfind("fiberdem: ", 0) == 0) last_fiberdem = line;
+  }
+  return last_fiberdem.empty() ? last : last_fiberdem;
+}
+
+std::string case_status(const std::string& directory, const SweepCase& c) {
+  const fs::path dir(directory);
+  if (fs::exists(dir / (c.name + ".failed"))) return "failed";
+  if (fs::exists(dir / (c.name + ".h5"))) return "completed";
+  return "pending";
+}
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Writes the file under a temporary name and renames it, so a reader (or a concurrent
+// shard writing the same table) never sees half a table.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+// "key: value" lines of a <case>.failed file.
+std::map<std::string, std::string> read_failure(const fs::path& p) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(read_text(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(": ");
+    if (colon != std::string::npos) out[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  return out;
+}
+
+// True when a result file left in .partial by a killed sweep is complete: the run closed
+// it as completed and it reads and analyses without error.
+bool is_complete_result(const fs::path& p, const analysis::AnalysisOptions& options) {
+  try {
+    const FileAnalysis a = analyze_file(p.string(), options);
+    return a.error.empty() && a.run.status == "completed";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+void write_sweep_tables(const SweepConfig& sweep, const std::vector<SweepCase>& cases,
+                        const std::string& directory, const analysis::AnalysisOptions& options) {
+  const fs::path dir(directory);
+  std::vector<std::string> header = {"case", "index"};
+  for (const auto& [key, values] : sweep.vary)
+    header.push_back(key);
+  for (const char* c : {"replica", "seed", "status"})
+    header.push_back(c);
+  for (const std::string& c : analysis_csv_columns())
+    header.push_back(c);
+  for (const char* c : {"wall_seconds", "error", "file", "log"})
+    header.push_back(c);
+  std::string summary = csv_line(header) + "\n";
+
+  std::vector<std::vector<analysis::ReplicaOutcome>> points;
+  std::vector<const SweepCase*> point_case;  // the first case of each point (its values)
+  std::vector<std::size_t> point_completed;
+  for (const SweepCase& c : cases) {
+    if (c.point >= points.size()) {
+      points.resize(c.point + 1);
+      point_case.resize(c.point + 1, nullptr);
+      point_completed.resize(c.point + 1, 0);
+    }
+    if (!point_case[c.point]) point_case[c.point] = &c;
+    const std::string status = case_status(directory, c);
+    std::vector<std::string> row = {c.name, std::to_string(c.index)};
+    for (const auto& [key, value] : c.values)
+      row.push_back(value);
+    row.insert(row.end(), {std::to_string(c.replica), std::to_string(c.seed), status});
+    analysis::ReplicaOutcome outcome;
+    std::string wall = "nan", error, file;
+    if (status == "completed") {
+      ++point_completed[c.point];
+      file = c.name + ".h5";
+      const FileAnalysis a = analyze_file((dir / file).string(), options);
+      for (std::string& f : analysis_csv_fields(a))
+        row.push_back(std::move(f));
+      wall = csv_number(a.run.wall_seconds);
+      error = a.error;
+      if (a.analyzed) {
+        outcome.analyzed = true;
+        outcome.c = a.result.fit.c;
+        outcome.regime = a.result.regime;
+        outcome.beta_b = a.result.beta_b.beta;
+      }
+    } else {
+      for (std::size_t k = 0; k < analysis_csv_columns().size(); ++k)
+        row.push_back("");
+      if (status == "failed") {
+        const auto f = read_failure(dir / (c.name + ".failed"));
+        error = f.count("error") ? f.at("error") : "";
+        if (f.count("wall_seconds")) wall = f.at("wall_seconds");
+      }
+    }
+    points[c.point].push_back(outcome);
+    const std::string log = fs::exists(dir / (c.name + ".log")) ? c.name + ".log" : "";
+    row.insert(row.end(), {wall, error, file, log});
+    summary += csv_line(row) + "\n";
+  }
+  write_atomically(dir / "summary.csv", summary);
+
+  std::vector<std::string> pheader;
+  for (const auto& [key, values] : sweep.vary)
+    pheader.push_back(key);
+  for (const char* c :
+       {"replicas", "completed", "analyzed", "regime", "votes_yielding", "votes_transitional",
+        "votes_hardening", "power_law_c_mean", "power_law_c_std", "power_law_c_min",
+        "power_law_c_max", "beta_b_mean", "beta_b_std"})
+    pheader.push_back(c);
+  std::string phase = csv_line(pheader) + "\n";
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (!point_case[p]) continue;
+    const analysis::PhasePoint pt = analysis::aggregate_replicas(points[p], options.thresholds);
+    std::vector<std::string> row;
+    for (const auto& [key, value] : point_case[p]->values)
+      row.push_back(value);
+    row.insert(row.end(), {std::to_string(pt.replicas), std::to_string(point_completed[p]),
+                           std::to_string(pt.analyzed), analysis::regime_name(pt.regime),
+                           std::to_string(pt.votes[0]), std::to_string(pt.votes[1]),
+                           std::to_string(pt.votes[2]), csv_number(pt.c_mean), csv_number(pt.c_std),
+                           csv_number(pt.c_min), csv_number(pt.c_max), csv_number(pt.beta_b_mean),
+                           csv_number(pt.beta_b_std)});
+    phase += csv_line(row) + "\n";
+  }
+  write_atomically(dir / "phase_diagram.csv", phase);
 }
 
 int sweep_command(const SweepOptions& o) {
   const SweepConfig sweep = load_sweep(o.sweep_path);
   const ExperimentConfig base = load_experiment(sweep.base);
-  std::vector<SweepCase> cases = expand_sweep(sweep, base.seed);
+  const std::vector<SweepCase> all_cases = expand_sweep(sweep, base.seed);
+  std::vector<SweepCase> cases = all_cases;
   if (!o.shard.empty()) {
     const auto [i, n] = parse_shard(o.shard);
-    cases = select_shard(cases, i, n);
+    cases = select_shard(all_cases, i, n);
   }
   const fs::path dir = o.output_directory.empty() ? fs::path(base.output.directory) / sweep.name
                                                   : fs::path(o.output_directory);
@@ -124,32 +290,71 @@ int sweep_command(const SweepOptions& o) {
   fs::create_directories(partial);
   const int jobs = std::max(1, o.jobs);
   // Threads per case so that jobs x threads fits the machine.
-  const int threads = std::max(1, omp_get_num_procs() / jobs);
+  const int threads = o.threads > 0 ? o.threads : std::max(1, omp_get_num_procs() / jobs);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::ofstream status_log(dir / "sweep.log", std::ios::app);
+  auto log_line = [&](const std::string& text) {
+    status_log << "[" << utc_timestamp() << "] " << text << "\n";
+    status_log.flush();
+  };
+
+  // A finished case: analyse its file while it is still in .partial, then rename it into
+  // place, so the file under its final name is complete and never written again.
+  auto finish_case = [&](const SweepCase& c) {
+    const fs::path tmp = partial / (c.name + ".h5");
+    try {
+      analyze_result_file(tmp.string(), o.analysis);
+    } catch (const std::exception& e) {
+      spdlog::warn("case {}: analysis not written: {}", c.name, e.what());
+    }
+    fs::rename(tmp, dir / (c.name + ".h5"));  // atomic on one file system
+    fs::remove(dir / (c.name + ".failed"));
+  };
 
   std::vector<SweepCase> todo;
-  std::size_t skipped = 0;
+  std::size_t skipped = 0, adopted = 0;
   for (const SweepCase& c : cases) {
-    if (o.resume && fs::exists(dir / (c.name + ".h5")))
+    if (o.resume && fs::exists(dir / (c.name + ".h5")) && !fs::exists(dir / (c.name + ".failed"))) {
       ++skipped;
-    else
+    } else if (o.resume && fs::exists(partial / (c.name + ".h5")) &&
+               is_complete_result(partial / (c.name + ".h5"), o.analysis)) {
+      // Completed, but the sweep died before renaming it.
+      finish_case(c);
+      log_line(fmt::format("completed {} (found complete in .partial)", c.name));
+      ++adopted;
+    } else {
       todo.push_back(c);
+    }
   }
-  spdlog::info("sweep '{}': {} cases, {} to run, {} already complete, {} jobs x {} threads",
-               sweep.name, cases.size(), todo.size(), skipped, jobs, threads);
+  spdlog::info(
+      "sweep '{}': {} cases{}, {} to run, {} already complete, {} jobs x {} threads", sweep.name,
+      cases.size(),
+      o.shard.empty() ? "" : fmt::format(" in shard {} (of {})", o.shard, all_cases.size()),
+      todo.size(), skipped + adopted, jobs, threads);
+  log_line(fmt::format(
+      "sweep {} started: {} cases{}, {} to run, {} already complete, {} jobs x {} threads",
+      sweep.name, cases.size(), o.shard.empty() ? "" : " in shard " + o.shard, todo.size(),
+      skipped + adopted, jobs, threads));
 
   std::map<pid_t, RunningCase> running;
   std::size_t next = 0, done = 0, failed = 0;
-  std::ofstream status_log(dir / "sweep.log", std::ios::app);
+  const pid_t sweep_pid = ::getpid();
   const auto t0 = std::chrono::steady_clock::now();
   auto launch = [&](const SweepCase& c) {
-    std::vector<std::string> args = {self, "run", sweep.base, "--quiet", "--out", partial.string(),
+    std::vector<std::string> args = {self,        "run",
+                                     sweep.base,  "--quiet",
+                                     "--out",     partial.string(),
                                      "--threads", std::to_string(threads)};
-    for (const auto& [key, value] : c.values) args.insert(args.end(), {"--set", key + "=" + value});
+    for (const auto& [key, value] : c.values)
+      args.insert(args.end(), {"--set", key + "=" + value});
     args.insert(args.end(), {"--set", "seed=" + std::to_string(c.seed), "--set", "name=" + c.name});
     const std::string log_path = (dir / (c.name + ".log")).string();
     const pid_t pid = fork();
     if (pid == 0) {
+      // Die with the sweep: an orphan would go on writing .partial/<case>.h5 while a
+      // resumed sweep starts the same case there.
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != sweep_pid) _exit(127);  // the sweep died before prctl
       const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) {
         dup2(fd, STDOUT_FILENO);
@@ -157,16 +362,20 @@ int sweep_command(const SweepOptions& o) {
         close(fd);
       }
       std::vector<char*> cargv;
-      for (auto& a : args) cargv.push_back(a.data());
+      for (auto& a : args)
+        cargv.push_back(a.data());
       cargv.push_back(nullptr);
       execv(self.c_str(), cargv.data());
       _exit(127);
     }
+    if (pid < 0) throw std::runtime_error("sweep: fork failed");
     running[pid] = {c, pid, std::chrono::steady_clock::now()};
+    log_line(fmt::format("started {} (pid {})", c.name, pid));
   };
 
   while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && running.size() < static_cast<std::size_t>(jobs)) launch(todo[next++]);
+    while (next < todo.size() && running.size() < static_cast<std::size_t>(jobs))
+      launch(todo[next++]);
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) break;
@@ -174,32 +383,44 @@ int sweep_command(const SweepOptions& o) {
     if (it == running.end()) continue;
     const SweepCase c = it->second.c;
     const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.started).count();
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.started)
+            .count();
     running.erase(it);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     const fs::path tmp = partial / (c.name + ".h5");
     if (ok && fs::exists(tmp)) {
-      fs::rename(tmp, dir / (c.name + ".h5"));  // atomic on one file system
+      finish_case(c);
       ++done;
-      status_log << fmt::format("completed {} in {:.1f} s\n", c.name, secs);
+      log_line(fmt::format("completed {} in {:.1f} s", c.name, secs));
     } else {
       ++failed;
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      status_log << fmt::format("failed {} (exit {}), see {}.log\n", c.name, code, c.name);
-      spdlog::error("case {} failed (exit {}); its log: {}", c.name, code,
+      std::string error = case_error_from_log(read_text(dir / (c.name + ".log")));
+      if (error.empty()) error = fmt::format("exit status {} and an empty log", code);
+      std::ofstream(dir / (c.name + ".failed")) << fmt::format(
+          "exit: {}\nerror: {}\nwall_seconds: {:.3f}\nlog: {}.log\n", code, error, secs, c.name);
+      log_line(fmt::format("failed {} (exit {}): {}; see {}.log", c.name, code, error, c.name));
+      spdlog::error("case {} failed (exit {}): {}; its log: {}", c.name, code, error,
                     (dir / (c.name + ".log")).string());
     }
-    status_log.flush();
-    if (!o.quiet) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::size_t finished = done + failed;
-      const double eta = finished ? elapsed / finished * (todo.size() - finished) : 0.0;
-      std::fprintf(stderr, "sweep: %zu done, %zu running, %zu failed, %zu left, ETA %.0f s\n", done,
-                   running.size(), failed, todo.size() - finished - running.size(), eta);
-    }
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::size_t finished = done + failed;
+    const double eta = finished ? elapsed / finished * (todo.size() - finished) : 0.0;
+    const std::string progress = fmt::format(
+        "sweep: {}/{} done, {} running, {} failed, {} left, elapsed {:.0f} s, ETA {:.0f} s",
+        done + skipped + adopted, cases.size(), running.size(), failed,
+        todo.size() - finished - running.size(), elapsed, eta);
+    log_line(progress);
+    if (!o.quiet) std::fprintf(stderr, "%s\n", progress.c_str());
   }
-  spdlog::info("sweep '{}' finished: {} completed, {} failed, {} skipped; results in {}",
-               sweep.name, done, failed, skipped, dir.string());
+  write_sweep_tables(sweep, all_cases, dir.string(), o.analysis);
+  log_line(fmt::format("sweep {} finished: {} completed, {} failed, {} already complete",
+                       sweep.name, done, failed, skipped + adopted));
+  spdlog::info(
+      "sweep '{}' finished: {} completed, {} failed, {} already complete; results, "
+      "summary.csv and phase_diagram.csv in {}",
+      sweep.name, done, failed, skipped + adopted, dir.string());
   return failed == 0 ? 0 : 1;
 }
 

@@ -21,7 +21,9 @@
 
 namespace fiberdem {
 
-double default_servo_max_speed(double box_side) { return box_side; }
+double default_servo_max_speed(double box_side) {
+  return box_side;
+}
 
 namespace {
 
@@ -65,11 +67,17 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
   Simulation sim(config, std::move(setup));
   TriaxialBox box(sim.walls());
-  const ServoParams servo{p, tx.servo_gain, max_speed};
+  const ServoParams servo{p,
+                          tx.servo_gain,
+                          max_speed,
+                          servo_damping_factor(config.material.restitution),
+                          sim.elements().mass[0],
+                          tx.servo_integral_steps};
   const double dt = sim.time_step();
   const double fiber_volume = solid_volume(sim.elements());
   const double d = 2.0 * sim.elements().radius[0];
-  const double inertial_number = tx.compression_strain_rate * d * std::sqrt(config.material.density / p);
+  const double inertial_number =
+      tx.compression_strain_rate * d * std::sqrt(config.material.density / p);
 
   // 2. The result file.
   summary.result_path = result_path(config, options);
@@ -84,7 +92,8 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   const std::size_t per_fiber = sim.elements().size() / fibers + 1;
   {
     std::vector<std::int64_t> connectivity(fibers * per_fiber);
-    for (std::size_t k = 0; k < connectivity.size(); ++k) connectivity[k] = static_cast<std::int64_t>(k);
+    for (std::size_t k = 0; k < connectivity.size(); ++k)
+      connectivity[k] = static_cast<std::int64_t>(k);
     out.write_int_dataset("/fibers/polyline_connectivity", connectivity, {fibers, per_fiber});
     out.write_dataset("/fibers/point_radius",
                       std::vector<double>(fibers * per_fiber, sim.elements().radius[0]),
@@ -97,10 +106,11 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
       (std::filesystem::path(summary.result_path).replace_extension(".xdmf")).string();
   std::vector<XdmfSnapshot> xdmf_snapshots;
 
-  spdlog::info("triaxial '{}': {} fibers x {} elements, box {:.4g} m, initial solid fraction {:.4g}",
-               config.name, sim.elements().fiber_count(),
-               sim.elements().size() / std::max<std::size_t>(1, sim.elements().fiber_count()), side,
-               fiber_volume / box.volume());
+  spdlog::info(
+      "triaxial '{}': {} fibers x {} elements, box {:.4g} m, initial solid fraction {:.4g}",
+      config.name, sim.elements().fiber_count(),
+      sim.elements().size() / std::max<std::size_t>(1, sim.elements().fiber_count()), side,
+      fiber_volume / box.volume());
   spdlog::info("time step {:.4g} s (set by {}), confining pressure {:.4g} Pa, gravity {}", dt,
                sim.time_step_choice().set_by, p,
                config.gravity.norm() > 0 ? fmt::format("[{}, {}, {}] m/s^2", config.gravity.x(),
@@ -108,8 +118,10 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
                                          : std::string("off"));
   spdlog::info("inertial number I = {:.3g} (quasi-static needs I <~ 1e-3)", inertial_number);
   if (inertial_number > 1e-3)
-    spdlog::warn("I = {:.3g} > 1e-3: the compression may not be quasi-static; lower "
-                 "triaxial.compression_strain_rate", inertial_number);
+    spdlog::warn(
+        "I = {:.3g} > 1e-3: the compression may not be quasi-static; lower "
+        "triaxial.compression_strain_rate",
+        inertial_number);
 
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& status) {
@@ -121,11 +133,12 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   };
   auto thermo = [&](const char* phase, double strain) {
     const Vec3 size = box.size();
-    spdlog::info("{:>9} step {:>9} t {:.5f} s  strain {:.4f}  s_axial {:.4g} Pa  s_lat {:.4g} Pa  "
-                 "phi {:.4f}  Z {:.3f}  KE {:.3e} J  ufr {:.3e}",
-                 phase, sim.steps_done(), sim.time(), strain, box.stress(BoxWall::top),
-                 box.lateral_stress(), fiber_volume / size.prod(), coordination(sim),
-                 sim.kinetic_energy(), unbalanced_force_ratio(sim));
+    spdlog::info(
+        "{:>9} step {:>9} t {:.5f} s  strain {:.4f}  s_axial {:.4g} Pa  s_lat {:.4g} Pa  "
+        "phi {:.4f}  Z {:.3f}  KE {:.3e} J  ufr {:.3e}",
+        phase, sim.steps_done(), sim.time(), strain, box.stress(BoxWall::top), box.lateral_stress(),
+        fiber_volume / size.prod(), coordination(sim), sim.kinetic_energy(),
+        unbalanced_force_ratio(sim));
   };
 
   // 3. Preparation: five servo walls at p, bottom fixed, until at rest.
@@ -141,11 +154,14 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
     const std::uint64_t k = sim.steps_done();
     if (k % check_every != 0) continue;
     if (!state_is_finite(sim.elements()))
-      fail(fmt::format("the state became non-finite during preparation at t = {:.6g} s: lower "
-                       "numerics.time_step_safety", sim.time()));
+      fail(
+          fmt::format("the state became non-finite during preparation at t = {:.6g} s: lower "
+                      "numerics.time_step_safety",
+                      sim.time()));
     const double stress_error = servo_stress_error(box, p, true);
     const double ufr = unbalanced_force_ratio(sim);
-    const bool at_rest = stress_error < tx.preparation_tolerance && ufr < tx.preparation_force_ratio;
+    const bool at_rest =
+        stress_error < tx.preparation_tolerance && ufr < tx.preparation_force_ratio;
     held = at_rest ? held + 1 : 0;
     if (k % (10 * check_every) == 0) {
       out.append_scalar("/preparation/time", sim.time());
@@ -156,26 +172,32 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
       out.append_scalar("/preparation/unbalanced_force", ufr);
       out.flush();
     }
-    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0) thermo("preparing", 0.0);
+    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0)
+      thermo("preparing", 0.0);
+    // Preparation ends when the criteria hold, so its share of preparation_max_time only
+    // bounds the time left.
     progress.update(std::min(1.0, static_cast<double>(k) / max_prep_steps), k,
                     fmt::format("preparing  phi {:.3f}  stress err {:.1f}%  ufr {:.2e}",
-                                fiber_volume / box.volume(), 100 * stress_error, ufr));
+                                fiber_volume / box.volume(), 100 * stress_error, ufr),
+                    true);
     if (held >= hold_checks) break;
     if (k >= max_prep_steps)
-      fail(fmt::format("preparation did not come to rest within triaxial.preparation_max_time = {} "
-                       "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
-                       "{:.3g} (need {:.3g}); raise preparation_max_time or set "
-                       "triaxial.preparation_damping",
-                       tx.preparation_max_time, 100 * stress_error, 100 * tx.preparation_tolerance,
-                       ufr, tx.preparation_force_ratio));
+      fail(
+          fmt::format("preparation did not come to rest within triaxial.preparation_max_time = {} "
+                      "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
+                      "{:.3g} (need {:.3g}); raise preparation_max_time or set "
+                      "triaxial.preparation_damping",
+                      tx.preparation_max_time, 100 * stress_error, 100 * tx.preparation_tolerance,
+                      ufr, tx.preparation_force_ratio));
   }
+  progress.finish(sim.steps_done(), "prepared");
   thermo("prepared", 0.0);
   const double h0 = box.size().z();
   const double prep_time = sim.time();
   out.write_attribute("/provenance", "preparation_time", prep_time);
   out.write_attribute("/provenance", "initial_height", h0);
-  spdlog::info("prepared in {:.4g} s simulated: H0 = {:.4g} m, solid fraction {:.4f}", prep_time, h0,
-               fiber_volume / box.volume());
+  spdlog::info("prepared in {:.4g} s simulated: H0 = {:.4g} m, solid fraction {:.4f}", prep_time,
+               h0, fiber_volume / box.volume());
 
   // 4. Compression: top wall at rate * H0 downwards, lateral walls keep p.
   sim.set_global_damping(config.global_damping);
@@ -183,9 +205,11 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   box.set_prescribed_speed(BoxWall::top, tx.compression_strain_rate * h0);
   const double strain_per_step = tx.compression_strain_rate * dt;
   const std::uint64_t total = steps_for(tx.final_strain / tx.compression_strain_rate, dt);
-  const std::uint64_t sample_every = std::max<std::uint64_t>(1, steps_for(config.output.sample_strain, strain_per_step));
+  const std::uint64_t sample_every =
+      std::max<std::uint64_t>(1, steps_for(config.output.sample_strain, strain_per_step));
   const std::uint64_t snapshot_every =
-      config.output.snapshot_strain > 0 ? steps_for(config.output.snapshot_strain, strain_per_step) : 0;
+      config.output.snapshot_strain > 0 ? steps_for(config.output.snapshot_strain, strain_per_step)
+                                        : 0;
   std::size_t next_bond_sample = 0;
   int snapshots = 0;
 
@@ -200,7 +224,8 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
     out.append_scalar("kinetic_energy", sim.kinetic_energy());
     out.append_scalar("unbalanced_force", unbalanced_force_ratio(sim));
     std::vector<double> walls(6);
-    for (int w = 0; w < 6; ++w) walls[w] = box.stress(static_cast<BoxWall>(w));
+    for (int w = 0; w < 6; ++w)
+      walls[w] = box.stress(static_cast<BoxWall>(w));
     out.append_row("wall_stress", walls, {6});
     const Vec3 size = box.size();
     out.append_row("box_size", {size.x(), size.y(), size.z()}, {3});
@@ -213,14 +238,15 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
     const std::vector<double> points = fiber_polyline_points(sim.elements());
     const std::string g = "/snapshots/" + std::to_string(snapshots);
     out.write_dataset(g + "/fiber_points", points, {points.size() / 3, 3});
-    const Vec3 lo(box.wall(BoxWall::x_min).plane.point.x(), box.wall(BoxWall::y_min).plane.point.y(),
+    const Vec3 lo(box.wall(BoxWall::x_min).plane.point.x(),
+                  box.wall(BoxWall::y_min).plane.point.y(),
                   box.wall(BoxWall::bottom).plane.point.z());
     const Vec3 hi = lo + box.size();
     out.write_dataset(g + "/box", {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()}, {2, 3});
     std::vector<double> corners;
     for (int c = 0; c < 8; ++c)
-      corners.insert(corners.end(), {c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
-                                     c & 4 ? hi.z() : lo.z()});
+      corners.insert(corners.end(),
+                     {c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z()});
     out.write_dataset(g + "/box_corners", corners, {8, 3});
     out.flush();
     xdmf_snapshots.push_back({snapshots, sim.time() - prep_time, strain});
@@ -240,6 +266,9 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
     ++next_bond_sample;
   };
 
+  // Its own progress line: steps/s and the ETA from the compression steps alone (the
+  // preparation's time would skew both).
+  Progress compression_progress(options.quiet);
   sample(0.0);
   if (snapshot_every) snapshot(0.0);
   for (std::uint64_t k = 1; k <= total; ++k) {
@@ -248,26 +277,37 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
     const double strain = strain_now();
     if (k % sample_every == 0 || k == total) {
       if (!state_is_finite(sim.elements()))
-        fail(fmt::format("the state became non-finite at strain {:.4g}: lower "
-                         "numerics.time_step_safety", strain));
+        fail(
+            fmt::format("the state became non-finite at strain {:.4g}: lower "
+                        "numerics.time_step_safety",
+                        strain));
       sample(strain);
-      progress.update(static_cast<double>(k) / total, sim.steps_done(),
-                      fmt::format("compressing  strain {:.4f}  s_axial {:.4g}  s_lat {:.4g}", strain,
-                                  box.stress(BoxWall::top), box.lateral_stress()));
+      compression_progress.update(
+          static_cast<double>(k) / total, k,
+          fmt::format("compressing  strain {:.4f}  s_axial {:.4g}  s_lat {:.4g}", strain,
+                      box.stress(BoxWall::top), box.lateral_stress()));
     }
     while (next_bond_sample < config.output.bond_force_strains.size() &&
            strain >= config.output.bond_force_strains[next_bond_sample] * (1.0 - 1e-9))
       bond_sample(strain);
     if (snapshot_every && k % snapshot_every == 0) snapshot(strain);
-    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0) thermo("compressing", strain);
+    if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0)
+      thermo("compressing", strain);
   }
+  // A bond-force strain equal to final_strain can be missed by a hair: the last step's
+  // strain comes from the wall positions (whole steps of rate * H0 * dt), not from the
+  // target. The parser keeps every entry <= final_strain, so what is left is taken now.
+  while (next_bond_sample < config.output.bond_force_strains.size())
+    bond_sample(strain_now());
   thermo("done", strain_now());
   out.write_final_state(sim.elements());
   finish("completed");
-  progress.finish(summary.steps, fmt::format("strain {:.4f}", strain_now()));
+  compression_progress.finish(summary.steps, fmt::format("strain {:.4f}", strain_now()));
   spdlog::info("wrote {} ({}, {:.3g} element-steps/s)", summary.result_path,
                format_duration(summary.wall_seconds),
-               summary.wall_seconds > 0 ? static_cast<double>(summary.steps) * sim.elements().size() / summary.wall_seconds : 0.0);
+               summary.wall_seconds > 0 ? static_cast<double>(summary.steps) *
+                                              sim.elements().size() / summary.wall_seconds
+                                        : 0.0);
   return summary;
 }
 

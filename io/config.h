@@ -27,21 +27,22 @@ struct ContactConfig {
   double wall_friction = 0.0;  ///< fiber-wall Coulomb coefficient, >= 0
 };
 
-struct FibersConfig {  ///< a generated packing (triaxial)
-  double diameter = 0.0;                ///< m, required
-  double aspect_ratio = 0.0;            ///< tip-to-tip length / diameter, >= 1, required
-  int elements_per_fiber = 0;           ///< 0 = auto
-  std::optional<int> count;             ///< exactly one of count and total_mass
-  std::optional<double> total_mass;     ///< kg
+struct FibersConfig {                ///< a generated packing (triaxial)
+  double diameter = 0.0;             ///< m, required
+  double aspect_ratio = 0.0;         ///< tip-to-tip length / diameter, >= 1, required
+  int elements_per_fiber = 0;        ///< 0 = auto
+  std::optional<int> count;          ///< exactly one of count and total_mass
+  std::optional<double> total_mass;  ///< kg
 };
 
 struct TriaxialConfig {
-  double confining_pressure = 0.0;        ///< Pa, required, > 0
-  double initial_solid_fraction = 0.05;   ///< (0, 0.74)
-  double compression_strain_rate = 0.5;   ///< 1/s, > 0
-  double final_strain = 0.3;              ///< (0, 1)
+  double confining_pressure = 0.0;       ///< Pa, required, > 0
+  double initial_solid_fraction = 0.05;  ///< (0, 0.74)
+  double compression_strain_rate = 0.5;  ///< 1/s, > 0
+  double final_strain = 0.3;             ///< (0, 1)
   // Servo and preparation (added keys; see docs/configuration.md).
-  double servo_gain = 0.01;               ///< alpha in G = alpha/(K_c dt), (0, 1]
+  double servo_gain = 0.5;                ///< alpha in G = alpha/(K_c dt + C_c), (0, 1]
+  double servo_integral_steps = 50.0;     ///< n_I of the servo's integral term, >= 0 (0 = off)
   std::optional<double> servo_max_speed;  ///< m/s; empty = auto
   double preparation_tolerance = 0.02;    ///< wall stresses within this fraction of p, (0, 1)
   double preparation_force_ratio = 0.05;  ///< unbalanced-force ratio below this, (0, 1)
@@ -50,11 +51,11 @@ struct TriaxialConfig {
 };
 
 struct NumericsConfig {
-  std::optional<double> time_step;   ///< s; empty = auto
-  double time_step_safety = 0.2;     ///< (0, 1]
-  bool force_time_step = false;      ///< accept a time step above the stability limit
-  std::optional<double> impact_speed;///< m/s for the contact-duration limit; empty = auto
-  std::optional<double> neighbor_skin;///< Verlet skin, m; empty = auto (half the radius)
+  std::optional<double> time_step;      ///< s; empty = auto
+  double time_step_safety = 0.2;        ///< (0, 1]
+  bool force_time_step = false;         ///< accept a time step above the stability limit
+  std::optional<double> impact_speed;   ///< m/s for the contact-duration limit; empty = auto
+  std::optional<double> neighbor_skin;  ///< Verlet skin, m; empty = auto (half the radius)
 };
 
 struct OutputConfig {
@@ -74,13 +75,14 @@ struct SceneLoad {
 struct SceneFiber {
   // Either a straight tip-to-tip segment (start/end/elements) or a polyline of cap centres.
   std::optional<Vec3> start, end;
-  int elements = 0;                     ///< 0 = auto from the aspect ratio
-  std::vector<Vec3> nodes;              ///< N+1 cap centres, when given
-  bool rest_straight = true;            ///< rest: straight | as_given
-  double diameter = 0.0;                ///< m
-  Vec3 velocity = Vec3::Zero();         ///< initial, all elements
-  Vec3 angular_velocity = Vec3::Zero(); ///< initial rigid rotation of the whole fiber about its centre of mass
-  std::vector<int> fixed;               ///< element indices held in place and orientation
+  int elements = 0;              ///< 0 = auto from the aspect ratio
+  std::vector<Vec3> nodes;       ///< N+1 cap centres, when given
+  bool rest_straight = true;     ///< rest: straight | as_given
+  double diameter = 0.0;         ///< m
+  Vec3 velocity = Vec3::Zero();  ///< initial, all elements
+  Vec3 angular_velocity =
+      Vec3::Zero();        ///< initial rigid rotation of the whole fiber about its centre of mass
+  std::vector<int> fixed;  ///< element indices held in place and orientation
   std::vector<SceneLoad> forces;
   std::vector<SceneLoad> torques;
 };
@@ -99,29 +101,29 @@ struct SceneConfig {
 enum class ExperimentKind { triaxial, scene };
 
 struct ExperimentConfig {
-  std::string name;            ///< result file stem; default: the config file's stem
+  std::string name;  ///< result file stem; default: the config file's stem
   ExperimentKind experiment = ExperimentKind::scene;
   std::uint64_t seed = 1;
-  int threads = 0;             ///< 0 = all cores
+  int threads = 0;  ///< 0 = all cores
   MaterialConfig material;
   ContactConfig contact;
-  FibersConfig fibers;         ///< triaxial only
-  TriaxialConfig triaxial;     ///< triaxial only
+  FibersConfig fibers;      ///< triaxial only
+  TriaxialConfig triaxial;  ///< triaxial only
   NumericsConfig numerics;
   OutputConfig output;
-  Vec3 gravity = Vec3::Zero(); ///< m/s^2 (triaxial: off unless set)
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2 (triaxial: off unless set)
   // scene only
-  double duration = 0.0;       ///< s, required for a scene, > 0
-  double global_damping = 0.0; ///< 1/s, >= 0
+  double duration = 0.0;        ///< s, required for a scene, > 0
+  double global_damping = 0.0;  ///< 1/s, >= 0
   SceneConfig scene;
 
-  std::string source_file;     ///< path the config was read from ("" for a string)
-  std::string yaml;            ///< the full YAML that ran, after --set overrides
+  std::string source_file;  ///< path the config was read from ("" for a string)
+  std::string yaml;         ///< the full YAML that ran, after --set overrides
 };
 
 struct SweepConfig {
   std::string source_file;
-  std::string base;            ///< path of the base experiment, resolved against the sweep file
+  std::string base;  ///< path of the base experiment, resolved against the sweep file
   std::string name;
   int replicas = 1;
   /// Varied dotted keys and their values, each value as YAML text (applied like --set).

@@ -95,6 +95,7 @@ TriaxialConfig parse_triaxial(const YamlReader& t) {
   t.read("compression_strain_rate", c.compression_strain_rate, Interval::above(0.0));
   t.read("final_strain", c.final_strain, Interval::open(0.0, 1.0));
   t.read("servo_gain", c.servo_gain, Interval::open_closed(0.0, 1.0));
+  t.read("servo_integral_steps", c.servo_integral_steps, Interval::at_least(0.0));
   if (t.has("servo_max_speed"))
     c.servo_max_speed = t.child("servo_max_speed").number_or_auto(Interval::above(0.0));
   t.read("preparation_tolerance", c.preparation_tolerance, Interval::open(0.0, 1.0));

@@ -46,6 +46,7 @@ const std::map<std::string_view, std::vector<Key>>& table() {
         {"compression_strain_rate", both},
         {"final_strain", both},
         {"servo_gain", both},
+        {"servo_integral_steps", both},
         {"servo_max_speed", both},
         {"preparation_tolerance", both},
         {"preparation_force_ratio", both},

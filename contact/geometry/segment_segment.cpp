@@ -22,6 +22,9 @@ constexpr double kMeetingFraction = 1e-9;
 // Below this anisotropy (K_max - K_min)/(K_max + K_min) of the relative curvature (i.e.
 // K_max/K_min < 1.5) the chord is blended towards the isotropic estimate (see below).
 constexpr double kIsotropyBlend = 0.2;
+// Anisotropy below which the chord's blend weight (anisotropy / kIsotropyBlend) is taken
+// as zero and the chord is not searched.
+constexpr double kNegligibleAnisotropy = 1e-12 * kIsotropyBlend;
 
 // Nodes and weights of 4-point Gauss-Legendre on [-1, 1] (exact to degree 7).
 constexpr double kGaussNodes[2] = {0.3399810435848563, 0.8611363115940526};
@@ -302,7 +305,13 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
       return chord;
     };
     const Vec3& major = k0.major_direction;
-    const Chord chord = chord_along(major, k0.min);
+    // At (or within 1e-12 of) isotropy the chord's weight in the blend below is nil: skip
+    // its search (spheres against spheres and caps, the costliest path: a bracketed root
+    // search per end and a piecewise quadrature). Its share is then below 1e-12 of the
+    // result: round-off.
+    const double anisotropy = (k0.max - k0.min) / (k0.max + k0.min);
+    const bool chord_counts = anisotropy >= kNegligibleAnisotropy;
+    const Chord chord = chord_counts ? chord_along(major, k0.min) : Chord{};
     g.line_length = chord.forward + chord.backward;
     g.line_depth_integral = chord.integral;
     // The contact point is the depth-weighted centre of the chord (the centre of the line
@@ -316,7 +325,6 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
     // chord of K, length 2 sqrt(2 delta/K) with depth integral (2/3) l delta (its line
     // force is then 1.11 F_H: the Hertz branch). The blend weight goes to 0 with the
     // anisotropy, so the result no longer depends on the direction there.
-    const double anisotropy = (k0.max - k0.min) / (k0.max + k0.min);
     if (anisotropy < kIsotropyBlend) {
       const double own = anisotropy / kIsotropyBlend;
       const double isotropic_length = 2.0 * std::sqrt(2.0 * g.overlap / (0.5 * (k0.min + k0.max)));

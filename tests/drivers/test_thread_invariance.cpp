@@ -1,10 +1,14 @@
 // Same config and seed give bit-identical result files on 1 and 2 threads: every dataset
 // of the result is compared bit for bit (run through the real binary, as users run it).
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
+
+#include <omp.h>
 
 #include <cstring>
 
+#include "drivers/simulation.h"
+#include "io/config_parser.h"
 #include "io/h5_file.h"
 #include "tests/test_support.h"
 
@@ -99,4 +103,51 @@ TEST_CASE("result files are bit-identical on 1 and 2 threads", "[drivers][determ
   const auto x = one.read_doubles("/timeseries/positions");
   const std::size_t row = 100 * 12 * 3;
   CHECK(std::memcmp(x.data(), x.data() + x.size() - row, row * sizeof(double)) != 0);
+}
+
+namespace {
+
+// Bytes of a vector of Eigen values or scalars, for a bit-for-bit comparison.
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("runs with spatial reorderings are bit-identical on 1 and 2 threads",
+          "[drivers][determinism][reorder]") {
+  ExperimentConfig config = parse_experiment(scene_text(), "threads.yaml");
+  // A small skin: the list rebuilds every few tens of steps, each time with a reordering
+  // once 20 steps have passed since the last.
+  config.numerics.neighbor_skin = 2e-6;
+  const int saved = omp_get_max_threads();
+  std::vector<ElementStore> finals;
+  std::vector<std::uint64_t> reorders;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(config);
+    sim.set_reorder_interval(20);
+    for (int k = 0; k < 400; ++k)
+      sim.step();
+    finals.push_back(sim.elements());
+    reorders.push_back(sim.reorders());
+  }
+  omp_set_num_threads(saved);
+  INFO("reorders " << reorders[0]);
+  REQUIRE(reorders[0] >= 3);
+  CHECK(reorders[0] == reorders[1]);
+  const ElementStore &one = finals[0], &two = finals[1];
+  CHECK(same_bits(one.id, two.id));
+  CHECK(same_bits(one.position, two.position));
+  CHECK(same_bits(one.orientation, two.orientation));
+  CHECK(same_bits(one.velocity, two.velocity));
+  CHECK(same_bits(one.angular_velocity, two.angular_velocity));
+  CHECK(same_bits(one.force, two.force));
+  CHECK(same_bits(one.torque, two.torque));
+  // The reorderings really permuted the store.
+  bool permuted = false;
+  for (std::size_t k = 0; k < one.id.size(); ++k)
+    permuted = permuted || one.id[k] != static_cast<std::int64_t>(k);
+  CHECK(permuted);
 }

@@ -1,0 +1,411 @@
+// Throughput of the full step (bonds, contacts, walls, integration) on dense, confined
+// packings, issue 4's benchmark:
+//   (a) the paper's case: 550 fibers of AR 25, 10 elements, d = 2.4 mm, at 10 kPa;
+//   (b) ten times that: the prepared packing (a) tiled 5 x 2 x 1 inside one box;
+//   (c) 5000 spheres (N = 1, L = d) at 10 kPa.
+// A packing is prepared once with the project's own generator and servo walls (the
+// triaxial preparation: five servo walls at p, bottom fixed, global damping, until the wall
+// stresses are within 2 % of p and the unbalanced-force ratio is below 0.05) and cached
+// in --cache (default ./bench_cache). Each timed run starts from the cache, runs warm-up
+// steps (contacts re-form their history) and times --steps steps of the compression
+// phase (top wall moving in at 0.5 H0/s, lateral servo walls, no global damping), so
+// every run of a case does the same work on any thread count.
+//
+// Run (Release build): build/benchmarks/bench_step --case a,b,c --repeats 5
+// Options: --case LIST  --steps N  --warmup N  --repeats R  --threads LIST  --cache DIR
+//          --skin F (skin / r, default: the simulation's own)  --reorder N (steps, 0 = off)
+// Prints one markdown row per case and thread count: medians over the repeats.
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "boundary/triaxial_box.h"
+#include "drivers/measurements.h"
+#include "drivers/packing_generator.h"
+#include "drivers/simulation.h"
+
+using namespace fiberdem;
+
+namespace {
+
+constexpr double kPressure = 1.0e4;       // Pa, confining pressure of every case
+constexpr double kCompressionRate = 0.5;  // 1/s, the example config's strain rate
+constexpr double kPrepDamping = 20.0;     // 1/s, as the smoke config's preparation
+
+struct CaseSpec {
+  std::string name;
+  double aspect_ratio;
+  int elements_per_fiber;
+  int fibers;
+  double initial_fraction;
+};
+
+ExperimentConfig base_config(const CaseSpec& c) {
+  ExperimentConfig cfg;
+  cfg.name = "bench_" + c.name;
+  cfg.experiment = ExperimentKind::triaxial;
+  cfg.seed = 1;
+  cfg.contact.friction = 1.4;
+  cfg.contact.wall_friction = 0.0;
+  cfg.fibers.diameter = 2.4e-3;
+  cfg.fibers.aspect_ratio = c.aspect_ratio;
+  cfg.fibers.elements_per_fiber = c.elements_per_fiber;
+  cfg.fibers.count = c.fibers;
+  cfg.triaxial.confining_pressure = kPressure;
+  cfg.triaxial.initial_solid_fraction = c.initial_fraction;
+  return cfg;
+}
+
+// ---- cache: the elements (fiber structure, state) and the six walls -------------------
+
+struct Cached {
+  std::vector<int> fiber_sizes;
+  std::vector<double> radius, half_length;
+  std::vector<Vec3> x, v, w;
+  std::vector<Quat> q;
+  std::vector<Wall> walls;
+  double density = 0.0;
+  double impact_speed = 0.0;
+};
+
+template <class T>
+void put(std::ofstream& f, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  f.write(reinterpret_cast<const char*>(&n), sizeof n);
+  f.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+void get(std::ifstream& f, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  f.read(reinterpret_cast<char*>(&n), sizeof n);
+  v.resize(n);
+  f.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+
+Cached capture(const Simulation& sim, double impact_speed) {
+  Cached c;
+  const ElementStore& s = sim.elements();
+  for (std::size_t f = 0; f < s.fiber_count(); ++f)
+    c.fiber_sizes.push_back(static_cast<int>(s.fiber_size(f)));
+  c.radius = s.radius;
+  c.half_length = s.half_length;
+  c.x = s.position;
+  c.v = s.velocity;
+  c.w = s.angular_velocity;
+  c.q = s.orientation;
+  c.walls = sim.walls();
+  for (Wall& w : c.walls)
+    w.velocity.setZero();
+  c.density = sim.config().material.density;
+  c.impact_speed = impact_speed;
+  return c;
+}
+
+void save(const std::string& path, const Cached& c) {
+  std::ofstream f(path, std::ios::binary);
+  put(f, c.fiber_sizes);
+  put(f, c.radius);
+  put(f, c.half_length);
+  put(f, c.x);
+  put(f, c.v);
+  put(f, c.w);
+  put(f, c.q);
+  std::vector<Plane> planes;
+  for (const Wall& w : c.walls)
+    planes.push_back(w.plane);
+  put(f, planes);
+  put(f, std::vector<double>{c.density, c.impact_speed});
+}
+
+bool load(const std::string& path, Cached& c) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  get(f, c.fiber_sizes);
+  get(f, c.radius);
+  get(f, c.half_length);
+  get(f, c.x);
+  get(f, c.v);
+  get(f, c.w);
+  get(f, c.q);
+  std::vector<Plane> planes;
+  get(f, planes);
+  std::vector<double> extra;
+  get(f, extra);
+  if (!f || extra.size() != 2 || planes.size() != 6) return false;
+  c.walls.assign(6, Wall{});
+  for (int k = 0; k < 6; ++k)
+    c.walls[k].plane = planes[k];
+  c.density = extra[0];
+  c.impact_speed = extra[1];
+  return true;
+}
+
+SimulationSetup setup_from(const Cached& c) {
+  SimulationSetup setup;
+  ElementStore& s = setup.elements;
+  std::size_t e = 0;
+  for (int size : c.fiber_sizes) {
+    for (int k = 0; k < size; ++k, ++e) {
+      s.add_element(c.x[e], c.q[e], c.radius[e], c.half_length[e], c.density);
+      s.velocity[e] = c.v[e];
+      s.angular_velocity[e] = c.w[e];
+    }
+    s.end_fiber();
+  }
+  setup.walls = c.walls;
+  return setup;
+}
+
+// Box corners from the six walls (BoxWall order).
+void box_of(const std::vector<Wall>& w, Vec3& lo, Vec3& hi) {
+  lo = Vec3(w[2].plane.point.x(), w[4].plane.point.y(), w[0].plane.point.z());
+  hi = Vec3(w[3].plane.point.x(), w[5].plane.point.y(), w[1].plane.point.z());
+}
+
+// (b): copies of a prepared packing side by side, nx x ny x nz, inside one box.
+Cached tile(const Cached& one, int nx, int ny, int nz) {
+  Vec3 lo, hi;
+  box_of(one.walls, lo, hi);
+  const Vec3 size = hi - lo;
+  Cached out = one;
+  out.fiber_sizes.clear();
+  out.radius.clear();
+  out.half_length.clear();
+  out.x.clear();
+  out.v.clear();
+  out.w.clear();
+  out.q.clear();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Vec3 shift(i * size.x(), j * size.y(), k * size.z());
+        out.fiber_sizes.insert(out.fiber_sizes.end(), one.fiber_sizes.begin(),
+                               one.fiber_sizes.end());
+        out.radius.insert(out.radius.end(), one.radius.begin(), one.radius.end());
+        out.half_length.insert(out.half_length.end(), one.half_length.begin(),
+                               one.half_length.end());
+        for (const Vec3& x : one.x)
+          out.x.push_back(x + shift);
+        out.v.insert(out.v.end(), one.v.begin(), one.v.end());
+        out.w.insert(out.w.end(), one.w.begin(), one.w.end());
+        out.q.insert(out.q.end(), one.q.begin(), one.q.end());
+      }
+  out.walls = make_box_walls(lo, lo + Vec3(nx * size.x(), ny * size.y(), nz * size.z()));
+  return out;
+}
+
+double servo_error(const TriaxialBox& box) {
+  double worst = 0.0;
+  for (BoxWall w : {BoxWall::top, BoxWall::x_min, BoxWall::x_max, BoxWall::y_min, BoxWall::y_max})
+    worst = std::max(worst, std::abs(box.stress(w) - kPressure) / kPressure);
+  return worst;
+}
+
+// Generates and prepares a packing as the triaxial experiment does (servo walls at p,
+// global damping), until at rest or the step budget is spent.
+Cached prepare(const CaseSpec& c) {
+  const ExperimentConfig cfg0 = base_config(c);
+  Packing packing = generate_packing(packing_spec(cfg0));
+  const double side = packing.box_side;
+  ExperimentConfig cfg = cfg0;
+  cfg.numerics.impact_speed = side;  // the servo speed cap, as the triaxial driver sets it
+  SimulationSetup setup;
+  setup.elements = std::move(packing.elements);
+  setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
+  Simulation sim(cfg, std::move(setup));
+  TriaxialBox box(sim.walls());
+  const ServoParams servo{kPressure, cfg.triaxial.servo_gain, side};
+  sim.set_global_damping(kPrepDamping);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t max_steps = steps_for(2.0, sim.time_step());
+  int held = 0;
+  std::fprintf(stderr, "preparing %s: %zu elements, dt %.3g s\n", c.name.c_str(),
+               sim.elements().size(), sim.time_step());
+  while (sim.steps_done() < max_steps) {
+    box.update_velocities(servo, sim.time_step());
+    sim.step();
+    if (sim.steps_done() % 100 != 0) continue;
+    const double err = servo_error(box), ufr = unbalanced_force_ratio(sim);
+    held = err < 0.02 && ufr < 0.05 ? held + 1 : 0;
+    if (sim.steps_done() % 5000 == 0)
+      std::fprintf(stderr, "  step %llu  t %.4f s  phi %.3f  stress err %.3f  ufr %.3g  (%.0f s)\n",
+                   static_cast<unsigned long long>(sim.steps_done()), sim.time(),
+                   solid_volume(sim.elements()) / box.volume(), err, ufr,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (held >= 10) break;
+  }
+  std::fprintf(stderr, "prepared %s in %llu steps: phi %.3f\n", c.name.c_str(),
+               static_cast<unsigned long long>(sim.steps_done()),
+               solid_volume(sim.elements()) / box.volume());
+  return capture(sim, side);
+}
+
+Cached cached_packing(const std::string& name, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name + ".bin";
+  Cached c;
+  if (load(path, c)) return c;
+  if (name == "b") {
+    c = tile(cached_packing("a", dir), 5, 2, 1);
+  } else if (name == "a") {
+    c = prepare({"a", 25.0, 10, 550, 0.05});
+  } else if (name == "c") {
+    c = prepare({"c", 1.0, 1, 5000, 0.2});
+  } else {
+    throw std::invalid_argument("unknown case " + name);
+  }
+  save(path, c);
+  return c;
+}
+
+// ---- timing ------------------------------------------------------------------------------
+
+struct Sample {
+  double seconds = 0.0;
+  PhaseTimes phases;
+  double neighbors = 0.0, contacts = 0.0;  // per element, mean over the timed steps' end
+  std::uint64_t rebuilds = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+long rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+Sample time_run(const Cached& c, int threads, int warmup, int steps, double skin_factor,
+                int reorder) {
+  omp_set_num_threads(threads);
+  ExperimentConfig cfg = base_config({"", 1.0, 1, 1, 0.1});
+  cfg.numerics.impact_speed = c.impact_speed;
+  if (skin_factor > 0.0) cfg.numerics.neighbor_skin = skin_factor * c.radius.front();
+  Simulation sim(cfg, setup_from(c));
+  if (reorder > 0) sim.set_reorder_interval(static_cast<std::uint64_t>(reorder));
+  TriaxialBox box(sim.walls());
+  const ServoParams servo{kPressure, cfg.triaxial.servo_gain, c.impact_speed};
+  box.set_control(BoxWall::top, WallControl::prescribed);
+  box.set_prescribed_speed(BoxWall::top, kCompressionRate * box.size().z());
+  const double dt = sim.time_step();
+  for (int k = 0; k < warmup; ++k) {
+    box.update_velocities(servo, dt);
+    sim.step();
+  }
+  sim.reset_phase_times();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) {
+    box.update_velocities(servo, dt);
+    sim.step();
+  }
+  Sample out;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.phases = sim.phase_times();
+  const double n = static_cast<double>(sim.elements().size());
+  out.neighbors = 2.0 * static_cast<double>(sim.neighbors().pairs().size()) / n;
+  out.contacts = 2.0 * static_cast<double>(sim.contacts().active_count()) / n;
+  out.rebuilds = out.phases.rebuilds;
+  return out;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string cases = "a,b,c", thread_list = "1,2", cache = "bench_cache";
+  int repeats = 5, warmup = 200, steps = 0, reorder = 0;
+  double skin = 0.0;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string key = argv[k], value = argv[k + 1];
+    if (key == "--case")
+      cases = value;
+    else if (key == "--threads")
+      thread_list = value;
+    else if (key == "--cache")
+      cache = value;
+    else if (key == "--repeats")
+      repeats = std::stoi(value);
+    else if (key == "--warmup")
+      warmup = std::stoi(value);
+    else if (key == "--steps")
+      steps = std::stoi(value);
+    else if (key == "--skin")
+      skin = std::stod(value);
+    else if (key == "--reorder")
+      reorder = std::stoi(value);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  const long rss_start = rss_kib();
+  std::printf(
+      "| case | elements | threads | element-steps/s | us/element-step | speed-up | "
+      "neighbors/el | contacts/el | rebuild every | broad | contacts | bonds | walls | "
+      "integr. | body | reorder | peak RSS B/el |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& name : split(cases)) {
+    const Cached c = cached_packing(name, cache);
+    const std::size_t n = c.x.size();
+    const int case_steps = steps > 0 ? steps : (n > 20000 ? 200 : 1000);
+    double one_thread = 0.0;
+    for (const std::string& t : split(thread_list)) {
+      const int threads = std::stoi(t);
+      std::vector<Sample> runs;
+      for (int r = 0; r < repeats; ++r)
+        runs.push_back(time_run(c, threads, warmup, case_steps, skin, reorder));
+      auto med = [&](auto field) {
+        std::vector<double> v;
+        for (const Sample& s : runs)
+          v.push_back(field(s));
+        return median(v);
+      };
+      const double sec = med([](const Sample& s) { return s.seconds; });
+      const double rate = static_cast<double>(n) * case_steps / sec;
+      if (threads == 1) one_thread = rate;
+      auto share = [&](double PhaseTimes::*p) {
+        return med([&](const Sample& s) { return s.phases.*p / s.phases.total(); });
+      };
+      const double rebuild_every = med([&](const Sample& s) {
+        return s.rebuilds > 0 ? static_cast<double>(case_steps) / static_cast<double>(s.rebuilds)
+                              : 0.0;
+      });
+      std::printf(
+          "| %s | %zu | %d | %.3g M | %.4f | %s | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %.0f%% | "
+          "%.0f%% | %.0f%% | %.0f%% | %.0f%% | %.0f |\n",
+          name.c_str(), n, threads, rate * 1e-6, 1e6 / rate,
+          one_thread > 0.0 ? std::to_string(rate / one_thread).substr(0, 4).c_str() : "-",
+          med([](const Sample& s) { return s.neighbors; }),
+          med([](const Sample& s) { return s.contacts; }), rebuild_every,
+          100 * share(&PhaseTimes::broad_phase), 100 * share(&PhaseTimes::contacts),
+          100 * share(&PhaseTimes::bonds), 100 * share(&PhaseTimes::walls),
+          100 * share(&PhaseTimes::integration), 100 * share(&PhaseTimes::body),
+          100 * share(&PhaseTimes::reorder),
+          1024.0 * static_cast<double>(rss_kib() - rss_start) / static_cast<double>(n));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,86 @@
+"""A tiny sweep through the real binary, then every figure script on its folder: the
+tables are readable with the csv module, /analysis reads through h5py as documented, and
+each of Fig 1-4 is written as PNG and SVG.
+
+usage (ctest does this): test_sweep_figures.py FIBERDEM_BINARY SOURCE_DIR
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+import fiberdem_python  # noqa: E402
+
+fiberdem_python.ensure_modules()
+import h5py  # noqa: E402
+
+# 20 one-element fibers compressed fast to strain 0.1 (~1 s per case): the tools are under
+# test, not the physics.
+BASE = """name: tiny
+experiment: triaxial
+fibers: {diameter: 2.4e-3, aspect_ratio: 2, elements_per_fiber: auto, count: 20}
+triaxial: {confining_pressure: 1.0e4, initial_solid_fraction: 0.1, compression_strain_rate: 4.0,
+           final_strain: 0.1, preparation_damping: 20.0}
+output: {sample_strain: 0.005, snapshot_strain: 0, bond_force_strains: [0.1], thermo_interval: 100000}
+"""
+SWEEP = """base: base.yaml
+name: figs
+replicas: 1
+vary:
+  fibers.aspect_ratio: [2, 3]
+  contact.friction: [0.05, 1.4]
+"""
+
+
+def main():
+    binary, source = sys.argv[1], sys.argv[2]
+    failures = []
+
+    def check(cond, what):
+        if not cond:
+            failures.append(what)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, text in (("base.yaml", BASE), ("sweep.yaml", SWEEP)):
+            with open(os.path.join(tmp, name), "w") as f:
+                f.write(text)
+        out = os.path.join(tmp, "out")
+        proc = subprocess.run([binary, "sweep", os.path.join(tmp, "sweep.yaml"), "--out", out,
+                               "--jobs", "2", "--threads", "1", "--quiet"],
+                              capture_output=True, text=True)
+        check(proc.returncode == 0, "sweep exit {}: {}".format(proc.returncode, proc.stderr[-2000:]))
+        with open(os.path.join(out, "summary.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        check(len(rows) == 4, "4 summary rows, got {}".format(len(rows)))
+        check(all(r["status"] == "completed" for r in rows), "all completed")
+        check(all(r["regime"] in ("yielding", "transitional", "hardening", "undetermined")
+                  for r in rows), "regime names")
+        with open(os.path.join(out, "phase_diagram.csv"), newline="") as f:
+            points = list(csv.DictReader(f))
+        check(len(points) == 4, "4 phase-diagram points")
+        with h5py.File(os.path.join(out, rows[0]["file"]), "r") as f:
+            a = f["analysis"]
+            check(a["regime"].asstr()[()] == rows[0]["regime"], "regime in the file and the table")
+            check(a["fit_strain_range"].shape == (2,), "fit_strain_range")
+            edges, density = a["bond_force_pdf/bins"][:], a["bond_force_pdf/density"][:]
+            check(edges.size == density.size + 1, "pdf bins are edges")
+        for k in (1, 2, 3, 4):
+            script = os.path.join(source, "tools", "plot_fig{}.py".format(k))
+            prefix = os.path.join(tmp, "fig{}".format(k))
+            plot = subprocess.run([sys.executable, script, out, "-o", prefix],
+                                  capture_output=True, text=True)
+            check(plot.returncode == 0, "plot_fig{} exit {}: {}".format(k, plot.returncode, plot.stderr[-1500:]))
+            for ext in (".png", ".svg"):
+                path = prefix + ext
+                check(os.path.exists(path) and os.path.getsize(path) > 5000,
+                      "plot_fig{} wrote {}".format(k, ext))
+    for msg in failures:
+        print("FAILED:", msg)
+    print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
