@@ -34,6 +34,7 @@
 #include "drivers/measurements.h"
 #include "drivers/packing_generator.h"
 #include "drivers/simulation.h"
+#include "drivers/triaxial_experiment.h"
 
 using namespace fiberdem;
 
@@ -225,7 +226,7 @@ Cached prepare(const CaseSpec& c) {
   setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
   Simulation sim(cfg, std::move(setup));
   TriaxialBox box(sim.walls());
-  const ServoParams servo{kPressure, cfg.triaxial.servo_gain, side};
+  const ServoParams servo = servo_params(cfg, kPressure, side, sim.elements().mass[0]);
   sim.set_global_damping(kPrepDamping);
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t max_steps = steps_for(2.0, sim.time_step());
@@ -299,7 +300,7 @@ Sample time_run(const Cached& c, int threads, int warmup, int steps, double skin
   Simulation sim(cfg, setup_from(c));
   if (reorder > 0) sim.set_reorder_interval(static_cast<std::uint64_t>(reorder));
   TriaxialBox box(sim.walls());
-  const ServoParams servo{kPressure, cfg.triaxial.servo_gain, c.impact_speed};
+  const ServoParams servo = servo_params(cfg, kPressure, c.impact_speed, sim.elements().mass[0]);
   box.set_control(BoxWall::top, WallControl::prescribed);
   box.set_prescribed_speed(BoxWall::top, kCompressionRate * box.size().z());
   const double dt = sim.time_step();

@@ -21,6 +21,13 @@
 
 namespace fiberdem {
 
+ServoParams servo_params(const ExperimentConfig& config, double pressure, double max_speed,
+                         double element_mass) {
+  return ServoParams{pressure,     config.triaxial.servo_gain,
+                     max_speed,    servo_damping_factor(config.material.restitution),
+                     element_mass, config.triaxial.servo_integral_steps};
+}
+
 double default_servo_max_speed(double box_side) {
   return box_side;
 }
@@ -67,12 +74,7 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
   Simulation sim(config, std::move(setup));
   TriaxialBox box(sim.walls());
-  const ServoParams servo{p,
-                          tx.servo_gain,
-                          max_speed,
-                          servo_damping_factor(config.material.restitution),
-                          sim.elements().mass[0],
-                          tx.servo_integral_steps};
+  const ServoParams servo = servo_params(config, p, max_speed, sim.elements().mass[0]);
   const double dt = sim.time_step();
   const double fiber_volume = solid_volume(sim.elements());
   const double d = 2.0 * sim.elements().radius[0];

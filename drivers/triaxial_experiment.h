@@ -5,6 +5,7 @@
 // walls keep the pressure, until final_strain. Writes the contract's triaxial result file.
 #pragma once
 
+#include "boundary/triaxial_box.h"
 #include "drivers/run_options.h"
 #include "io/config.h"
 
@@ -18,5 +19,10 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config, const RunOpti
 /// The servo speed cap used when triaxial.servo_max_speed is auto: the initial box side per
 /// second (the box can close by a quarter of its size in about a quarter of a second).
 double default_servo_max_speed(double box_side);
+
+/// The servo parameters of the configuration's triaxial section at pressure p, speed cap
+/// max_speed (m/s) and element mass (kg; the contact-damping estimate uses it).
+ServoParams servo_params(const ExperimentConfig& config, double pressure, double max_speed,
+                         double element_mass);
 
 }  // namespace fiberdem
