@@ -6,33 +6,11 @@
 
 #include "core/neighbor_list.h"
 #include "core/parallel.h"
-#include "fiber/fiber_builder.h"
+#include "tests/core/random_packing.h"
 
 using namespace fiberdem;
 
 namespace {
-
-// Random fibers (and some spheres) packed into a small box so that most elements have
-// many neighbours; overlaps are allowed (the broad phase does not care).
-ElementStore random_packing(int fibers, std::uint64_t seed, double box) {
-  ElementStore s;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, box);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const double d = 1e-3;
-  for (int k = 0; k < fibers; ++k) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    const Vec3 axis = Vec3(g(rng), g(rng), g(rng)).normalized();
-    if (k % 7 == 0) {
-      add_straight_fiber(s, c, c + d * axis, d, 1, 1000.0);  // a sphere
-      continue;
-    }
-    const int n = 1 + k % 6;
-    const double length = d * (1.0 + 0.8 * n * (1 + k % 3));
-    add_straight_fiber(s, c - 0.5 * length * axis, c + 0.5 * length * axis, d, n, 1000.0);
-  }
-  return s;
-}
 
 bool same_pairs(const std::vector<ElementPair>& a, const std::vector<ElementPair>& b) {
   if (a.size() != b.size()) return false;
@@ -45,7 +23,7 @@ bool same_pairs(const std::vector<ElementPair>& a, const std::vector<ElementPair
 
 TEST_CASE("cell list equals brute force on random dense packings", "[core][neighbor]") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    ElementStore s = random_packing(300, seed, 0.02);
+    ElementStore s = test::random_packing(300, seed, 0.02);
     for (double skin : {0.0, 2e-4, 1e-3}) {
       NeighborList list;
       list.build(s, skin);
@@ -60,7 +38,7 @@ TEST_CASE("cell list equals brute force on random dense packings", "[core][neigh
 
 TEST_CASE("the list is rebuilt after moves beyond half the skin and stays exact",
           "[core][neighbor]") {
-  ElementStore s = random_packing(200, 11, 0.015);
+  ElementStore s = test::random_packing(200, 11, 0.015);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0.0, 1.0);
   const double skin = 3e-4;
@@ -94,7 +72,7 @@ TEST_CASE("the list is rebuilt after moves beyond half the skin and stays exact"
 }
 
 TEST_CASE("per-element slot lists index every pair twice, ascending", "[core][neighbor]") {
-  ElementStore s = random_packing(150, 21, 0.012);
+  ElementStore s = test::random_packing(150, 21, 0.012);
   NeighborList list;
   list.build(s, 2e-4);
   std::vector<int> seen(list.pairs().size(), 0);
@@ -111,7 +89,7 @@ TEST_CASE("per-element slot lists index every pair twice, ascending", "[core][ne
 }
 
 TEST_CASE("the pair list does not depend on the thread count", "[core][neighbor]") {
-  ElementStore s = random_packing(800, 8, 0.02);
+  ElementStore s = test::random_packing(800, 8, 0.02);
   REQUIRE(s.size() > 2 * kMinParallelItems);  // large enough to run in parallel
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);

@@ -8,26 +8,18 @@
 
 #include "core/neighbor_list.h"
 #include "core/reorder.h"
-#include "fiber/fiber_builder.h"
+#include "tests/core/random_packing.h"
 
 using namespace fiberdem;
 
 namespace {
 
-// Random fibers of 1 to 6 elements (1 = spheres) in a small box: dense, many neighbours.
+// A random packing (tests/core/random_packing.h) with random velocities, loads and some
+// fixed elements, so that every per-element array has something to follow.
 ElementStore random_fibers(int fibers, std::uint64_t seed, double box) {
-  ElementStore s;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, box);
+  ElementStore s = test::random_packing(fibers, seed, box);
+  std::mt19937_64 rng(seed + 1);
   std::normal_distribution<double> g(0.0, 1.0);
-  const double d = 1e-3;
-  for (int k = 0; k < fibers; ++k) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    const Vec3 axis = Vec3(g(rng), g(rng), g(rng)).normalized();
-    const int n = 1 + k % 6;
-    const double length = n == 1 ? d : d * (1.0 + 0.8 * n * (1 + k % 3));
-    add_straight_fiber(s, c - 0.5 * length * axis, c + 0.5 * length * axis, d, n, 1000.0);
-  }
   for (std::size_t i = 0; i < s.size(); ++i) {
     s.velocity[i] = Vec3(g(rng), g(rng), g(rng));
     s.external_force[i] = Vec3(g(rng), g(rng), g(rng));
