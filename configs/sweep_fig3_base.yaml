@@ -30,6 +30,8 @@ triaxial:
   initial_solid_fraction: 0.05
   compression_strain_rate: 0.5   # inertial number 4.3e-4 at 10 kPa
   final_strain: 0.3
+  preparation_damping: 20.0    # 1/s, preparation only (as the paper configs)
+  preparation_max_time: 4.0    # s; 2 s was too short for low-friction cases at 1 kPa
 
 numerics:
   time_step: auto

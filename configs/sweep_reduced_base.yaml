@@ -32,6 +32,9 @@ triaxial:
   compression_strain_rate: 1.0
   final_strain: 0.25
   preparation_damping: 20.0
+  # 2 s (the default) was too short at 1 kPa for AR 10, mu 0.05: the unbalanced-force
+  # ratio hovered around 0.05 (0.04-0.07) and both replicas failed preparation.
+  preparation_max_time: 4.0
 
 output:
   directory: results
