@@ -40,3 +40,23 @@ def draw(cases, by, fixed, output, title):
         ax.legend(fontsize=8)
     sf.save(fig, output)
     return len(groups)
+
+
+def main(doc, name, by, fixed_options, title):
+    """The command line shared by plot_fig1.py and plot_fig2.py: result inputs, one option
+    per fixed parameter (fixed_options: (flag, key, default) triples), -o PREFIX."""
+    import argparse
+
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("inputs", nargs="+")
+    for flag, key, default in fixed_options:
+        p.add_argument(flag, dest=key, type=float, default=default)
+    p.add_argument("-o", "--output")
+    a = p.parse_args()
+    cases = sf.load_cases(a.inputs)
+    if not cases:
+        sys.stderr.write("{}: no triaxial results in {}\n".format(name, " ".join(a.inputs)))
+        return 2
+    fixed = {key: getattr(a, key) for _, key, _ in fixed_options}
+    draw(cases, by, fixed, a.output or sf.default_output(a.inputs, name.replace("plot_", "")), title)
+    return 0
