@@ -1,14 +1,12 @@
 #include "drivers/analyze_command.h"
 
 #include <fmt/format.h>
-#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 
 #include "fiberdem_version.h"
 #include "io/config_error.h"
@@ -50,115 +48,14 @@ std::vector<ForceSample> read_force_samples(const h5::File& f, const std::string
   return out;
 }
 
-// --- /analysis through the HDF5 C API: the io layer has no deletion of a group and no
-// --- string or scalar datasets, which the contract's /analysis/regime needs.
-
-struct Handle {
-  Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Handle() {
-    if (id >= 0) close(id);
-  }
-};
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw h5::H5Error(fmt::format("HDF5 file '{}': write_analysis: {}", path, what));
-}
-
-class AnalysisGroup {
- public:
-  AnalysisGroup(const std::string& path) : path_(path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not prints
-    file_.id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (file_.id < 0) fail(path, "cannot open the file for writing (open elsewhere?)");
-    if (H5Lexists(file_.id, "/analysis", H5P_DEFAULT) > 0 &&
-        H5Ldelete(file_.id, "/analysis", H5P_DEFAULT) < 0)
-      fail(path, "cannot remove the old /analysis");
-    group_.id = H5Gcreate2(file_.id, "/analysis", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (group_.id < 0) fail(path, "cannot create /analysis");
-  }
-
-  hid_t subgroup(const std::string& name) {
-    const hid_t g = H5Gcreate2(group_.id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) fail(path_, "cannot create /analysis/" + name);
-    subgroups_.push_back(std::make_unique<Handle>(g, H5Gclose));
-    return g;
-  }
-
-  void scalar(const std::string& name, double value, hid_t where = -1) {
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    write(where, name, H5T_NATIVE_DOUBLE, space.id, &value);
-  }
-  void integer(const std::string& name, long long value, hid_t where = -1) {
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    write(where, name, H5T_NATIVE_LLONG, space.id, &value, H5T_STD_I64LE);
-  }
-  void vector(const std::string& name, const std::vector<double>& v, hid_t where = -1) {
-    const hsize_t n = v.size();
-    Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
-    write(where, name, H5T_NATIVE_DOUBLE, space.id, v.data());
-  }
-  // Variable-length UTF-8, as the io layer stores strings: h5py returns bytes for a scalar
-  // dataset, which .asstr() or .decode() turns into str.
-  void string(const std::string& name, const std::string& value, hid_t where = -1) {
-    Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(type.id, H5T_VARIABLE);
-    H5Tset_cset(type.id, H5T_CSET_UTF8);
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    const char* text = value.c_str();
-    write(where, name, type.id, space.id, &text, type.id);
-  }
-  void attribute(const std::string& name, const std::string& value) {
-    Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(type.id, H5T_VARIABLE);
-    H5Tset_cset(type.id, H5T_CSET_UTF8);
-    Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-    Handle attr{H5Acreate2(group_.id, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
-                H5Aclose};
-    const char* text = value.c_str();
-    if (attr.id < 0 || H5Awrite(attr.id, type.id, &text) < 0)
-      fail(path_, "cannot write attribute /analysis " + name);
-  }
-
-  void close() {
-    subgroups_.clear();
-    H5Gclose(group_.id);
-    group_.id = -1;
-    if (H5Fflush(file_.id, H5F_SCOPE_GLOBAL) < 0) fail(path_, "flush failed");
-    const hid_t f = file_.id;
-    file_.id = -1;
-    if (H5Fclose(f) < 0) fail(path_, "close failed");
-  }
-
- private:
-  void write(hid_t where, const std::string& name, hid_t mem_type, hid_t space, const void* data,
-             hid_t file_type = H5T_IEEE_F64LE) {
-    const hid_t parent = where >= 0 ? where : group_.id;
-    Handle set{
-        H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-        H5Dclose};
-    if (set.id < 0 || H5Dwrite(set.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-      fail(path_, "cannot write /analysis/.../" + name);
-  }
-
-  std::string path_;
-  Handle file_{-1, H5Fclose};
-  Handle group_{-1, H5Gclose};
-  std::vector<std::unique_ptr<Handle>> subgroups_;
-};
-
-void write_histogram(AnalysisGroup& g, const std::string& name, const analysis::Histogram& h,
+void write_histogram(h5::File& f, const std::string& group, const analysis::Histogram& h,
                      double strain) {
-  const hid_t sub = g.subgroup(name);
-  g.vector("bins", h.edges, sub);
-  g.vector("density", h.density, sub);
-  g.vector("counts", h.counts, sub);
-  g.scalar("strain", strain, sub);
-  g.integer("samples", static_cast<long long>(h.samples), sub);
-  g.integer("outside", static_cast<long long>(h.outside), sub);
+  f.write_dataset(group + "/bins", h.edges, {h.edges.size()});
+  f.write_dataset(group + "/density", h.density, {h.density.size()});
+  f.write_dataset(group + "/counts", h.counts, {h.counts.size()});
+  f.write_scalar(group + "/strain", strain);
+  f.write_scalar(group + "/samples", static_cast<std::int64_t>(h.samples));
+  f.write_scalar(group + "/outside", static_cast<std::int64_t>(h.outside));
 }
 
 }  // namespace
@@ -232,50 +129,56 @@ void write_analysis(const std::string& path, const FileAnalysis& a,
                     const analysis::AnalysisOptions& o) {
   if (!a.analyzed) return;
   const analysis::TriaxialAnalysis& r = a.result;
-  AnalysisGroup g(path);
-  g.attribute("fiberdem_version", FIBERDEM_VERSION);
-  g.attribute("written", utc_timestamp());
+  h5::File f = h5::File::open_write(path);
+  f.remove("/analysis");  // a re-analysis replaces the group whole
+  const std::string g = "/analysis/";
+  f.write_attribute("/analysis", "fiberdem_version", FIBERDEM_VERSION);
+  f.write_attribute("/analysis", "written", utc_timestamp());
   // The contract's four.
-  g.scalar("power_law_c", r.fit.c);
-  g.string("regime", analysis::regime_name(r.regime));
-  g.scalar("beta_b", r.beta_b.beta);
-  g.vector("fit_strain_range", {r.fit.strain_first, r.fit.strain_last});
+  f.write_scalar(g + "power_law_c", r.fit.c);
+  f.write_string(g + "regime", analysis::regime_name(r.regime));
+  f.write_scalar(g + "beta_b", r.beta_b.beta);
+  f.write_dataset(g + "fit_strain_range",
+                  std::vector<double>{r.fit.strain_first, r.fit.strain_last}, {2});
   // The fit.
-  g.scalar("c_stderr", r.fit.c_stderr);
-  g.scalar("fit_r2", r.fit.r2);
-  g.scalar("fit_prefactor", r.fit.prefactor);
-  g.integer("fit_points", static_cast<long long>(r.fit.points));
-  g.integer("fit_excluded", static_cast<long long>(r.fit.excluded));
-  g.string("fit_status", r.fit.valid ? "ok" : r.fit.reason);
-  g.vector("fit_window", {o.window.strain_min, o.window.strain_max});
-  g.vector("regime_thresholds", {o.thresholds.yield_max_c, o.thresholds.hardening_min_c});
-  g.scalar("regime_margin", r.regime_margin);
+  f.write_scalar(g + "c_stderr", r.fit.c_stderr);
+  f.write_scalar(g + "fit_r2", r.fit.r2);
+  f.write_scalar(g + "fit_prefactor", r.fit.prefactor);
+  f.write_scalar(g + "fit_points", static_cast<std::int64_t>(r.fit.points));
+  f.write_scalar(g + "fit_excluded", static_cast<std::int64_t>(r.fit.excluded));
+  f.write_string(g + "fit_status", r.fit.valid ? "ok" : r.fit.reason);
+  f.write_dataset(g + "fit_window", std::vector<double>{o.window.strain_min, o.window.strain_max},
+                  {2});
+  f.write_dataset(g + "regime_thresholds",
+                  std::vector<double>{o.thresholds.yield_max_c, o.thresholds.hardening_min_c}, {2});
+  f.write_scalar(g + "regime_margin", r.regime_margin);
   // The curve.
-  g.scalar("confining_pressure", a.confining_pressure);
-  g.scalar("peak_normalized_stress", r.curve.peak_normalized_stress);
-  g.scalar("peak_strain", r.curve.peak_strain);
-  g.scalar("final_normalized_stress", r.curve.final_normalized_stress);
-  g.scalar("final_strain", r.curve.final_strain);
-  g.scalar("initial_solid_fraction", r.curve.initial_solid_fraction);
-  g.scalar("final_solid_fraction", r.curve.final_solid_fraction);
-  g.scalar("solid_fraction_change", r.curve.solid_fraction_change);
+  f.write_scalar(g + "confining_pressure", a.confining_pressure);
+  f.write_scalar(g + "peak_normalized_stress", r.curve.peak_normalized_stress);
+  f.write_scalar(g + "peak_strain", r.curve.peak_strain);
+  f.write_scalar(g + "final_normalized_stress", r.curve.final_normalized_stress);
+  f.write_scalar(g + "final_strain", r.curve.final_strain);
+  f.write_scalar(g + "initial_solid_fraction", r.curve.initial_solid_fraction);
+  f.write_scalar(g + "final_solid_fraction", r.curve.final_solid_fraction);
+  f.write_scalar(g + "solid_fraction_change", r.curve.solid_fraction_change);
   // Bond forces.
   if (r.has_bond_forces) {
-    g.scalar("beta_b_stderr", r.beta_b.beta_stderr);
-    g.scalar("beta_b_threshold", r.beta_b.threshold);
-    g.integer("beta_b_tail_samples", static_cast<long long>(r.beta_b.tail));
-    g.scalar("beta_b_strain", r.bond_force_strain);
-    g.vector("beta_b_by_sample", r.beta_b_by_sample);
-    g.vector("bond_force_sample_strains", r.bond_force_sample_strains);
-    write_histogram(g, "bond_force_pdf", r.bond_force_pdf, r.bond_force_strain);
+    f.write_scalar(g + "beta_b_stderr", r.beta_b.beta_stderr);
+    f.write_scalar(g + "beta_b_threshold", r.beta_b.threshold);
+    f.write_scalar(g + "beta_b_tail_samples", static_cast<std::int64_t>(r.beta_b.tail));
+    f.write_scalar(g + "beta_b_strain", r.bond_force_strain);
+    f.write_dataset(g + "beta_b_by_sample", r.beta_b_by_sample, {r.beta_b_by_sample.size()});
+    f.write_dataset(g + "bond_force_sample_strains", r.bond_force_sample_strains,
+                    {r.bond_force_sample_strains.size()});
+    write_histogram(f, g + "bond_force_pdf", r.bond_force_pdf, r.bond_force_strain);
   }
   if (r.has_contact_forces) {
-    g.scalar("contact_force_mean", r.contact_force_mean);
-    g.scalar("contact_force_beta", r.contact_beta.beta);
-    g.scalar("contact_force_beta_stderr", r.contact_beta.beta_stderr);
-    write_histogram(g, "contact_force_pdf", r.contact_force_pdf, r.contact_force_strain);
+    f.write_scalar(g + "contact_force_mean", r.contact_force_mean);
+    f.write_scalar(g + "contact_force_beta", r.contact_beta.beta);
+    f.write_scalar(g + "contact_force_beta_stderr", r.contact_beta.beta_stderr);
+    write_histogram(f, g + "contact_force_pdf", r.contact_force_pdf, r.contact_force_strain);
   }
-  g.close();
+  f.close();
 }
 
 FileAnalysis analyze_result_file(const std::string& path, const analysis::AnalysisOptions& o) {

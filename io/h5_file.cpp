@@ -234,20 +234,13 @@ std::string shape_text(const Dims& dims) {
   return text + (dims.size() == 1 ? ",)" : ")");
 }
 
-template <class T>
-void write_whole(FileState& s, const char* operation, const std::string& path,
-                 const std::vector<T>& data, const Dims& dims, const H5::PredType& file_type,
-                 const H5::PredType& memory_type) {
-  const auto parts = components(path);
+// Creates the dataset at path with the given type and space (replacing an existing dataset;
+// refusing a group, the root or an appendable of this File) and calls write(dataset). The
+// caller has checked the path is writable and its own preconditions.
+template <class Write>
+void create_dataset(FileState& s, const char* operation, const std::vector<std::string>& parts,
+                    const H5::DataType& file_type, const H5::DataSpace& space, Write write) {
   const std::string where = join(parts, parts.size());
-  require_writable(s, operation, where);
-  if (parts.empty()) fail(s.path, operation, where, "the root is a group, not a dataset");
-  if (dims.empty()) fail(s.path, operation, where, "dims must have at least one entry");
-  if (product(dims) != data.size())
-    fail(s.path, operation, where,
-         "shape " + shape_text(dims) + " does not hold " + std::to_string(data.size()) + " values");
-  if (find_appendable(s, where))
-    fail(s.path, operation, where, "is an appendable dataset of this file");
   guarded(s.path, operation, where, [&] {
     H5::Group parent = require_group(s, operation, parts, parts.size() - 1, true);
     const std::string& leaf = parts.back();
@@ -256,12 +249,39 @@ void write_whole(FileState& s, const char* operation, const std::string& path,
         fail(s.path, operation, where, "exists and is not a dataset");
       parent.unlink(leaf);
     }
-    const std::vector<hsize_t> shape(dims.begin(), dims.end());
-    const H5::DataSpace space(static_cast<int>(shape.size()), shape.data());
     const H5::DataSet dataset = parent.createDataSet(leaf, file_type, space);
-    if (!data.empty()) dataset.write(data.data(), memory_type);
+    write(dataset);
   });
   s.flush();
+}
+
+// The checks every whole-dataset write makes before create_dataset.
+std::vector<std::string> dataset_target(const FileState& s, const char* operation,
+                                        const std::string& path) {
+  auto parts = components(path);
+  const std::string where = join(parts, parts.size());
+  require_writable(s, operation, where);
+  if (parts.empty()) fail(s.path, operation, where, "the root is a group, not a dataset");
+  if (find_appendable(s, where))
+    fail(s.path, operation, where, "is an appendable dataset of this file");
+  return parts;
+}
+
+template <class T>
+void write_whole(FileState& s, const char* operation, const std::string& path,
+                 const std::vector<T>& data, const Dims& dims, const H5::PredType& file_type,
+                 const H5::PredType& memory_type) {
+  const auto parts = dataset_target(s, operation, path);
+  const std::string where = join(parts, parts.size());
+  if (dims.empty()) fail(s.path, operation, where, "dims must have at least one entry");
+  if (product(dims) != data.size())
+    fail(s.path, operation, where,
+         "shape " + shape_text(dims) + " does not hold " + std::to_string(data.size()) + " values");
+  const std::vector<hsize_t> shape(dims.begin(), dims.end());
+  const H5::DataSpace space(static_cast<int>(shape.size()), shape.data());
+  create_dataset(s, operation, parts, file_type, space, [&](const H5::DataSet& dataset) {
+    if (!data.empty()) dataset.write(data.data(), memory_type);
+  });
 }
 
 template <class T>
@@ -514,6 +534,50 @@ void File::write_dataset(const std::string& path, const std::vector<std::int64_t
                          const Dims& dims) {
   write_whole(state(), "write_dataset", path, data, dims, H5::PredType::STD_I64LE,
               H5::PredType::NATIVE_INT64);
+}
+
+void File::write_scalar(const std::string& path, double value) {
+  FileState& s = state();
+  const auto parts = dataset_target(s, "write_scalar", path);
+  create_dataset(s, "write_scalar", parts, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR),
+                 [&](const H5::DataSet& d) { d.write(&value, H5::PredType::NATIVE_DOUBLE); });
+}
+
+void File::write_scalar(const std::string& path, std::int64_t value) {
+  FileState& s = state();
+  const auto parts = dataset_target(s, "write_scalar", path);
+  create_dataset(s, "write_scalar", parts, H5::PredType::STD_I64LE, H5::DataSpace(H5S_SCALAR),
+                 [&](const H5::DataSet& d) { d.write(&value, H5::PredType::NATIVE_INT64); });
+}
+
+void File::write_string(const std::string& path, const std::string& value) {
+  FileState& s = state();
+  const auto parts = dataset_target(s, "write_string", path);
+  const H5::StrType type = utf8_string_type();
+  create_dataset(s, "write_string", parts, type, H5::DataSpace(H5S_SCALAR),
+                 [&](const H5::DataSet& d) {
+                   const char* text = value.c_str();  // variable length: a char* per string
+                   d.write(&text, type);
+                 });
+}
+
+bool File::remove(const std::string& path) {
+  FileState& s = state();
+  const char* op = "remove";
+  const auto parts = components(path);
+  const std::string where = join(parts, parts.size());
+  require_writable(s, op, where);
+  if (parts.empty()) fail(s.path, op, where, "the root cannot be removed");
+  for (const auto& a : s.appendables)
+    if (a->path == where || a->path.starts_with(where + "/"))
+      fail(s.path, op, where, "holds the appendable dataset '" + a->path + "' of this file");
+  const bool removed = guarded(s.path, op, where, [&] {
+    if (object_type(s.file, parts) == H5O_TYPE_UNKNOWN) return false;
+    s.file.unlink(where);
+    return true;
+  });
+  if (removed) s.flush();
+  return removed;
 }
 
 std::vector<double> File::read_doubles(const std::string& path, Dims* dims) const {

@@ -143,6 +143,16 @@ class File {
   void write_dataset(const std::string& path, const std::vector<double>& data, const Dims& dims);
   void write_dataset(const std::string& path, const std::vector<std::int64_t>& data,
                      const Dims& dims);
+  // Scalar (rank-0) datasets: IEEE double, int64, or a variable-length UTF-8 string (h5py
+  // reads a scalar string dataset as bytes: `.asstr()[()]` or `[()].decode()`). Overwrite and
+  // refuse like write_dataset.
+  void write_scalar(const std::string& path, double value);
+  void write_scalar(const std::string& path, std::int64_t value);
+  void write_string(const std::string& path, const std::string& value);
+  // Unlinks the group or dataset at path with everything under it; false if there was none.
+  // Refuses the root and anything holding an appendable dataset of this File.
+  bool remove(const std::string& path);
+
   // The whole dataset and, if dims is given, its shape. read_doubles accepts floating-point
   // and integer datasets, read_ints integer ones only. For an appendable dataset of this File
   // the rows not yet flushed are included.

@@ -205,6 +205,54 @@ TEST_CASE("writing again overwrites datasets and attributes, whatever their type
   CHECK(f.exists("/final/positions"));
 }
 
+TEST_CASE("scalar and string datasets round trip and remove unlinks whole groups", "[io][h5]") {
+  TempDir dir;
+  const std::string path = dir.file("scalars.h5");
+  {
+    File f = File::create(path);
+    f.write_scalar("/analysis/power_law_c", 0.123456789012345678);
+    f.write_scalar("/analysis/fit_points", std::int64_t{-42});
+    f.write_string("/analysis/regime", "transitional");
+    f.write_string("/analysis/regime", "hardening");  // overwrites
+    f.write_scalar("/analysis/pdf/strain", 0.25);
+    f.write_dataset("/timeseries/time", ramp(3, 1.0), {3});
+  }
+  {
+    File f = File::open_write(path);
+    Dims dims{7};
+    CHECK(f.read_doubles("/analysis/power_law_c", &dims) ==
+          std::vector<double>{0.123456789012345678});
+    CHECK(dims.empty());  // rank 0
+    CHECK(f.read_ints("/analysis/fit_points") == std::vector<std::int64_t>{-42});
+    // The string as another HDF5 reader sees it: scalar, variable-length UTF-8.
+    {
+      const H5::H5File raw(path, H5F_ACC_RDONLY);
+      const H5::DataSet regime = raw.openDataSet("/analysis/regime");
+      CHECK(regime.getSpace().getSimpleExtentNdims() == 0);
+      const H5::StrType type = regime.getStrType();
+      CHECK(type.isVariableStr());
+      CHECK(type.getCset() == H5T_CSET_UTF8);
+      std::string text;
+      regime.read(text, type);
+      CHECK(text == "hardening");
+    }
+    CHECK(f.remove("/analysis"));
+    CHECK_FALSE(f.exists("/analysis"));
+    CHECK_FALSE(f.exists("/analysis/pdf/strain"));
+    CHECK_FALSE(f.remove("/analysis"));  // nothing left to remove
+    CHECK(f.exists("/timeseries/time"));
+    CHECK_THAT(error_of([&] { f.remove("/"); }), Catch::Contains("root"));
+    f.appendable("/series/x").append(1.0);
+    CHECK_THAT(error_of([&] { f.remove("/series"); }), Catch::Contains("appendable"));
+    CHECK_THAT(error_of([&] { f.write_scalar("/timeseries", 1.0); }),
+               Catch::Contains("not a dataset"));
+  }
+  File f = File::open_read(path);
+  CHECK_FALSE(f.exists("/analysis"));
+  CHECK_THAT(error_of([&] { File::open_read(path).remove("/timeseries"); }),
+             Catch::Contains("remove"));
+}
+
 TEST_CASE("list returns sorted child names and exists sees groups and datasets", "[io][h5]") {
   TempDir dir;
   File f = File::create(dir.file("list.h5"));
