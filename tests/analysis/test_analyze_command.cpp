@@ -8,30 +8,17 @@
 #include "drivers/analyze_command.h"
 #include "io/h5_file.h"
 #include "tests/test_support.h"
+#include "tests/tiny_triaxial.h"
 
 using namespace fiberdem;
+using fiberdem::test::kTinyTriaxial;
 using fiberdem::test::run_fiberdem;
 using fiberdem::test::TempDir;
 namespace fs = std::filesystem;
 
-namespace {
-// 20 one-element fibers compressed fast to strain 0.1 (about a second on one thread).
-const char* kTiny = R"(name: tiny
-experiment: triaxial
-fibers: {diameter: 2.4e-3, aspect_ratio: 2, elements_per_fiber: auto, count: 20}
-triaxial:
-  confining_pressure: 1.0e4
-  initial_solid_fraction: 0.1
-  compression_strain_rate: 4.0
-  final_strain: 0.1
-  preparation_damping: 20.0
-output: {sample_strain: 0.005, snapshot_strain: 0, bond_force_strains: [0.05, 0.1], thermo_interval: 100000}
-)";
-}  // namespace
-
 TEST_CASE("analyze writes and rewrites /analysis of a triaxial result", "[analyze][slow]") {
   TempDir tmp;
-  const std::string cfg = tmp.write("tiny.yaml", kTiny);
+  const std::string cfg = tmp.write("tiny.yaml", kTinyTriaxial);
   const auto run =
       run_fiberdem("run '" + cfg + "' --quiet --threads 1 --out '" + tmp.path().string() + "'");
   INFO(run.output);

@@ -18,33 +18,15 @@
 #include "io/config_parser.h"
 #include "io/h5_file.h"
 #include "tests/test_support.h"
+#include "tests/tiny_triaxial.h"
 
 using namespace fiberdem;
+using fiberdem::test::kTinyTriaxial;
 using fiberdem::test::run_fiberdem;
 using fiberdem::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-// 20 fibers of aspect ratio 2-3 (one element, no bonds), compressed fast to strain 0.1:
-// ~1 s per case including preparation. Not physics: the sweep machinery is under test.
-const char* kTinyTriaxial = R"(name: tiny
-experiment: triaxial
-seed: 7
-contact: {friction: 0.4}
-fibers: {diameter: 2.4e-3, aspect_ratio: 2, elements_per_fiber: auto, count: 20}
-triaxial:
-  confining_pressure: 1.0e4
-  initial_solid_fraction: 0.1
-  compression_strain_rate: 4.0
-  final_strain: 0.1
-  preparation_damping: 20.0
-output:
-  sample_strain: 0.005
-  snapshot_strain: 0
-  bond_force_strains: [0.1]
-  thermo_interval: 100000
-)";
 
 // 2 aspect ratios x 2 initial fractions x 2 replicas = 8 cases; a fraction of 0.7 is valid
 // input (below 0.74) but random placement cannot reach it, so those 4 cases fail at once.
