@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The paper's Figure 3 from one or more sweeps: phase diagrams in the aspect ratio –
 friction plane, one panel per confining pressure, a marker per parameter point showing
-its regime (majority of replicas, from the sweep's phase_diagram.csv) and the mean c.
+its regime (majority of replicas, from the sweep's phase_diagram.csv) and the mean c; a
+point none of whose replicas completed (e.g. preparation failed) is a grey cross.
 
 usage: tools/plot_fig3.py SWEEP_DIR [SWEEP_DIR ...] [-o PREFIX]
 writes PREFIX.png and PREFIX.svg (default: FIRST_SWEEP_DIR/fig3)
@@ -63,7 +64,7 @@ def points_from_sweep(folder):
                             ("pressure", "triaxial.confining_pressure")):
             if column in row:
                 pt[key] = float(row[column])
-        pt["regime"] = row["regime"]
+        pt["regime"] = row["regime"] if row.get("completed", "1") != "0" else "no completed run"
         pt["c_mean"] = float(row["power_law_c_mean"])
         points.append(pt)
     return points

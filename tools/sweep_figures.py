@@ -37,6 +37,8 @@ REGIME_STYLE = {
     "transitional": dict(marker="^", color="tab:orange"),
     "hardening": dict(marker="s", color="tab:red"),
     "undetermined": dict(marker="x", color="0.5"),
+    # a parameter point none of whose replicas completed (phase_diagram.csv: completed = 0)
+    "no completed run": dict(marker="X", color="0.75"),
 }
 
 
