@@ -1,9 +1,7 @@
 // The element-element contact pass, written once for any contact model:
 //   1. geometry of every listed pair (parallel over slots, each writes its own slot);
-//   2. how much each touching pair counts (1, or a continuous share where an element and its
-//      neighbour across a joint touch the same partner, contact/joint_handoff.h);
-//   3. the law on every counted pair, scaled by its share, with its history (or the spring handed
-//   on from the
+//   2. which touching pairs count (joint duplicates dropped, contact/joint_handoff.h);
+//   3. the law on every counted pair, with its history (or the spring handed on from the
 //      neighbouring element's contact), writing force, torques and the new state to its slot;
 //   4. every element sums its slots in ascending order (the neighbor list's CSR).
 // Every step is a plain loop over flat arrays with a static schedule and no atomics, so the
@@ -38,8 +36,6 @@ class ContactPass {
 
   /// Per slot, after compute(): counted contact, normal force (N), force on pairs()[k].i.
   const std::vector<std::uint8_t>& active() const { return active_; }
-  /// Per slot, after compute(): the share of the law's force that is counted (0 .. 1).
-  const std::vector<double>& share() const { return share_; }
   const std::vector<double>& normal_force() const { return normal_force_; }
   const std::vector<Vec3>& force_on_first() const { return force_first_; }
   const std::vector<ContactGeometry>& geometry() const { return geometry_; }
@@ -57,7 +53,6 @@ class ContactPass {
   std::vector<ContactGeometry> geometry_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
   std::vector<std::uint8_t> active_;
-  std::vector<double> share_;  ///< counted fraction of each slot's force, joint_share()
   std::vector<double> normal_force_;
   std::vector<Vec3> force_first_, torque_first_, torque_second_;
   std::vector<PairState> new_state_;
@@ -113,17 +108,16 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                                                   s.velocity[b], s.angular_velocity[b]);
     const double mass_eff = s.mass[a] * s.mass[b] / (s.mass[a] + s.mass[b]);
     const auto r = model.force(g, motion, state, mass_eff, dt);
-    const double w = share_[k];
     new_state_[k] = r.state;
-    normal_force_[k] = w * r.normal_force;
+    normal_force_[k] = r.normal_force;
     if (swapped_[k]) {
-      force_first_[k] = -w * r.force_on_i;
-      torque_first_[k] = w * r.torque_on_j;
-      torque_second_[k] = w * r.torque_on_i;
+      force_first_[k] = -r.force_on_i;
+      torque_first_[k] = r.torque_on_j;
+      torque_second_[k] = r.torque_on_i;
     } else {
-      force_first_[k] = w * r.force_on_i;
-      torque_first_[k] = w * r.torque_on_i;
-      torque_second_[k] = w * r.torque_on_j;
+      force_first_[k] = r.force_on_i;
+      torque_first_[k] = r.torque_on_i;
+      torque_second_[k] = r.torque_on_j;
     }
   }
   history_.state.swap(new_state_);

@@ -12,23 +12,20 @@ double solid_volume(const ElementStore& s) {
     const std::size_t first = s.first[f];
     const double r = s.radius[first];
     double axis = 0.0;
-    for (std::size_t i = first; i < s.first[f + 1]; ++i)
-      axis += 2.0 * s.half_length[i];
+    for (std::size_t i = first; i < s.first[f + 1]; ++i) axis += 2.0 * s.half_length[i];
     v += pi * r * r * axis + 4.0 / 3.0 * pi * r * r * r;
   }
   return v;
 }
 
 std::size_t interfiber_contacts(const Simulation& sim) {
-  // A contact near a joint is shared between the two elements' descriptions (shares summing
-  // to about 1, contact/joint_handoff.h): summing the shares counts it once.
   const auto& pairs = sim.neighbors().pairs();
-  const auto& share = sim.contacts().share();
+  const auto& active = sim.contacts().active();
   const auto& fiber = sim.elements().fiber;
-  double n = 0.0;
-  for (std::size_t k = 0; k < share.size(); ++k)
-    if (fiber[pairs[k].i] != fiber[pairs[k].j]) n += share[k];
-  return static_cast<std::size_t>(std::lround(n));
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k] && fiber[pairs[k].i] != fiber[pairs[k].j]) ++n;
+  return n;
 }
 
 double coordination(const Simulation& sim) {
@@ -45,35 +42,34 @@ double unbalanced_force_ratio(const Simulation& sim) {
     net += s.force[i].norm();
     ++free;
   }
-  // Contacts shared at a joint carry their share of the force and count as that share.
-  double contact = 0.0, contacts = 0.0;
-  const auto& share = sim.contacts().share();
+  double contact = 0.0;
+  std::size_t contacts = 0;
+  const auto& active = sim.contacts().active();
   const auto& f = sim.contacts().force_on_first();
-  for (std::size_t k = 0; k < share.size(); ++k)
-    if (share[k] > 0.0) {
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k]) {
       contact += f[k].norm();
-      contacts += share[k];
+      ++contacts;
     }
   for (double fn : sim.wall_contacts().normal_forces()) {
     contact += fn;
-    contacts += 1.0;
+    ++contacts;
   }
-  if (contacts == 0.0 || free == 0 || contact == 0.0) return 0.0;
-  return (net / static_cast<double>(free)) / (contact / contacts);
+  if (contacts == 0 || free == 0 || contact == 0.0) return 0.0;
+  return (net / static_cast<double>(free)) / (contact / static_cast<double>(contacts));
 }
 
 Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
-  // Weighted by the share each slot counts, so a contact shared at a joint counts once.
   Eigen::Matrix3d phi = Eigen::Matrix3d::Zero();
-  const auto& share = sim.contacts().share();
+  const auto& active = sim.contacts().active();
   const auto& g = sim.contacts().geometry();
-  double n = 0.0;
-  for (std::size_t k = 0; k < share.size(); ++k)
-    if (share[k] > 0.0) {
-      phi += share[k] * g[k].normal * g[k].normal.transpose();
-      n += share[k];
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < active.size(); ++k)
+    if (active[k]) {
+      phi += g[k].normal * g[k].normal.transpose();
+      ++n;
     }
-  return n > 0.0 ? Eigen::Matrix3d(phi / n) : phi;
+  return n ? Eigen::Matrix3d(phi / static_cast<double>(n)) : phi;
 }
 
 std::vector<double> contact_normal_forces(const Simulation& sim) {

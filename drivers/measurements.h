@@ -13,20 +13,17 @@ namespace fiberdem {
 /// counted once; overlaps between fibers are not subtracted), m^3.
 double solid_volume(const ElementStore& store);
 
-/// Counted element-element contacts between different fibers: the sum of the slots' shares
-/// (contact/joint_handoff.h), rounded, so a contact shared at a joint counts once.
+/// Counted element-element contacts between different fibers.
 std::size_t interfiber_contacts(const Simulation& sim);
 
 /// Mean number of inter-fiber contacts per element: 2 * contacts / elements.
 double coordination(const Simulation& sim);
 
 /// Unbalanced-force ratio: the mean magnitude of the net force on the free elements over
-/// the mean magnitude of the contact forces (element and wall contacts, a contact shared at
-/// a joint counting as its share); 0 without contacts.
+/// the mean magnitude of the contact forces (element and wall contacts); 0 without contacts.
 double unbalanced_force_ratio(const Simulation& sim);
 
-/// Fabric tensor of the element-element contact normals: (1/N_c) sum n n^T (trace 1), each
-/// contact weighted by its share.
+/// Fabric tensor of the element-element contact normals: (1/N_c) sum n n^T (trace 1).
 Eigen::Matrix3d fabric_tensor(const Simulation& sim);
 
 /// Normal forces of the counted element-element contacts, N (slot order).

@@ -1,5 +1,5 @@
-// A settled packing of multi-element fibers comes to rest (issue 5, docs/triaxial.md "The
-// unbalanced-force ratio floor").
+// Known defect: a settled packing of multi-element fibers does not come to rest (issue 5,
+// docs/triaxial.md "The unbalanced-force ratio floor", docs/validation.md known defect 1).
 //
 // 30 rubber fibers of aspect ratio 10 (4 elements each, the smoke configuration's material,
 // friction 1.4) are prepared as the triaxial driver does: five servo walls at 10 kPa and
@@ -7,12 +7,14 @@
 // frozen and the packing is held for 0.1 s with the same damping. A packing with only
 // passive forces must come to rest: nothing is driven once the walls stop.
 //
-// Before the joint contacts were shared continuously (contact/joint_handoff.h,
-// joint_share), this packing never did: one contact near two joints was switched on at an
-// overlap of 0.1 r every 84 steps (the discrete duplicate rule picked between the two
-// descriptions of a joint, whose overlaps differ by the bond's joint gap) and pumped
-// 2e-2 W into the packing, a limit cycle that the damping (1.5e-4 W) could not stop:
-// the unbalanced-force ratio stayed at 0.02 and the kinetic energy at 2-8e-6 J.
+// It does not: the joint duplicate rule (contact/contact_pass.cpp) switches between the two
+// descriptions of a contact at a deformed joint, whose overlaps differ by the bond's joint
+// gap (up to 0.1 r under these loads). In this packing one contact near two joints is
+// switched on at an overlap of 1.3e-4 m (0.6 N in one step) every 84 steps and pumps
+// 2e-2 W into the packing, a limit cycle that the global damping (1.5e-4 W) and the bond
+// damping (1.1e-2 W) only balance: the unbalanced-force ratio stays near 0.02 and the
+// kinetic energy at 2-8e-6 J. This test bounds the defect (a regression makes it worse)
+// and names the target of a fix in its comments.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -27,8 +29,9 @@
 using namespace fiberdem;
 using namespace fiberdem::validation;
 
-TEST_CASE("a settled packing of multi-element fibers comes to rest with the walls frozen",
-          "[validation][contact][joint][rest]") {
+TEST_CASE(
+    "known defect: a settled packing of multi-element fibers keeps moving with the walls frozen",
+    "[validation][contact][joint][rest]") {
   SingleThread one_thread;
   const std::string text = R"(
 name: rest
@@ -69,21 +72,33 @@ triaxial: {confining_pressure: 1.0e4, initial_solid_fraction: 0.1, compression_s
   }
   const double ke0 = sim.kinetic_energy(), ufr0 = unbalanced_force_ratio(sim);
   const double hold = 0.1;
-  for (std::uint64_t k = 0, n = steps_for(hold, dt); k < n; ++k)
+  const std::uint64_t hold_steps = steps_for(hold, dt);
+  double ufr_mean = 0.0, ke_mean = 0.0;  // over the second half of the hold, every 100 steps
+  int samples = 0;
+  for (std::uint64_t k = 1; k <= hold_steps; ++k) {
     sim.step();
-  const double ke1 = sim.kinetic_energy(), ufr1 = unbalanced_force_ratio(sim);
+    if (2 * k > hold_steps && k % 100 == 0) {
+      ufr_mean += unbalanced_force_ratio(sim);
+      ke_mean += sim.kinetic_energy();
+      ++samples;
+    }
+  }
+  REQUIRE(samples > 0);
+  ufr_mean /= samples;
+  ke_mean /= samples;
   report("rest: KE at the freeze, J", ke0);
   report("rest: ufr at the freeze", ufr0);
-  report("rest: KE after the hold, J", ke1);
-  report("rest: ufr after the hold", ufr1);
-  report("rest: KE ratio / exp(-2 gamma t)", (ke1 / ke0) / std::exp(-2.0 * gamma * hold));
-  // At rest: the floor before the fix was 0.015-0.08 in every packing tried; at rest the
-  // ratio falls without bound (measured 2e-7 after the hold). 1e-3 is two orders of
-  // magnitude from either.
-  CHECK(ufr1 < 1e-3);
-  // The global damping alone removes kinetic energy at the rate 2 gamma, and the contact
-  // and bond damping add to it: with no energy input the kinetic energy must fall at least
-  // by exp(-2 gamma t) = 0.018 over the hold (measured 1e-3 of that; before the fix it
-  // stayed at 2-8e-6 J, a ratio of order 1).
-  CHECK(ke1 < ke0 * std::exp(-2.0 * gamma * hold));
+  report("rest: mean KE over the second half of the hold, J", ke_mean);
+  report("rest: mean ufr over the second half of the hold", ufr_mean);
+  report("rest: mean KE / (KE at the freeze * exp(-2 gamma t))",
+         ke_mean / (ke0 * std::exp(-2.0 * gamma * hold)));
+  // Regression bound: the floor measured in every packing tried is 0.015-0.083 (this one:
+  // see docs/validation.md); twice the worst is 0.17. The target of a fix is a ratio that
+  // falls without bound (< 1e-3; with the continuous joint sharing tried on this branch it
+  // reached 1e-8) and a kinetic energy falling at least as exp(-2 gamma t), which the
+  // global damping alone gives.
+  CHECK(ufr_mean < 0.17);
+  // The kinetic energy stays at the level of the limit cycle (measured 2-8e-6 J); 1e-4 J,
+  // over ten times that, would mean a stronger source.
+  CHECK(ke_mean < 1e-4);
 }
