@@ -42,7 +42,14 @@ namespace {
 
 constexpr double kPressure = 1.0e4;       // Pa, confining pressure of every case
 constexpr double kCompressionRate = 0.5;  // 1/s, the example config's strain rate
-constexpr double kPrepDamping = 20.0;     // 1/s, as the smoke config's preparation
+// The benchmark's preparation (a benchmark needs a dense, confined, frictional packing at
+// p, not the quiet state a triaxial test starts from), chosen so that case (a) prepares in
+// minutes on one core:
+constexpr double kPrepDamping = 50.0;    // 1/s: 2.5x the paper configs' 20
+constexpr double kPrepTolerance = 0.05;  // wall stresses within 5 % of p (the driver: 2 %)
+constexpr double kPrepForceRatio = 0.1;  // unbalanced-force ratio (the driver: 0.05)
+constexpr int kPrepHoldChecks = 3;       // consecutive checks 100 steps apart (the driver: 10)
+constexpr double kPrepMaxTime = 2.0;     // s simulated; the packing is cached even if not at rest
 
 struct CaseSpec {
   std::string name;
@@ -206,49 +213,44 @@ Cached tile(const Cached& one, int nx, int ny, int nz) {
   return out;
 }
 
-double servo_error(const TriaxialBox& box) {
-  double worst = 0.0;
-  for (BoxWall w : {BoxWall::top, BoxWall::x_min, BoxWall::x_max, BoxWall::y_min, BoxWall::y_max})
-    worst = std::max(worst, std::abs(box.stress(w) - kPressure) / kPressure);
-  return worst;
-}
-
-// Generates and prepares a packing as the triaxial experiment does (servo walls at p,
-// global damping), until at rest or the step budget is spent.
+// Generates and prepares a packing with the triaxial driver's own functions (servo walls at
+// p, bottom fixed, global damping), with the benchmark's criteria (kPrep*, above).
 Cached prepare(const CaseSpec& c) {
-  const ExperimentConfig cfg0 = base_config(c);
-  Packing packing = generate_packing(packing_spec(cfg0));
-  const double side = packing.box_side;
-  ExperimentConfig cfg = cfg0;
-  cfg.numerics.impact_speed = side;  // the servo speed cap, as the triaxial driver sets it
-  SimulationSetup setup;
-  setup.elements = std::move(packing.elements);
-  setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
-  Simulation sim(cfg, std::move(setup));
+  TriaxialStart start = triaxial_start(base_config(c));
+  const double side = start.box_side;
+  Simulation sim(start.config, std::move(start.setup));
   TriaxialBox box(sim.walls());
-  const ServoParams servo = servo_params(cfg, kPressure, side, sim.elements().mass[0]);
-  sim.set_global_damping(kPrepDamping);
+  const ServoParams servo =
+      servo_params(sim.config(), kPressure, start.servo_max_speed, sim.elements().mass[0]);
+  PreparationCriteria criteria = preparation_criteria(sim.config().triaxial, sim.time_step());
+  criteria.damping = kPrepDamping;
+  criteria.stress_tolerance = kPrepTolerance;
+  criteria.force_ratio = kPrepForceRatio;
+  criteria.hold_checks = kPrepHoldChecks;
+  criteria.max_steps = steps_for(kPrepMaxTime, sim.time_step());
+  const double solid = solid_volume(sim.elements());
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t max_steps = steps_for(2.0, sim.time_step());
-  int held = 0;
-  std::fprintf(stderr, "preparing %s: %zu elements, dt %.3g s\n", c.name.c_str(),
-               sim.elements().size(), sim.time_step());
-  while (sim.steps_done() < max_steps) {
-    box.update_velocities(servo, sim.time_step());
-    sim.step();
-    if (sim.steps_done() % 100 != 0) continue;
-    const double err = servo_error(box), ufr = unbalanced_force_ratio(sim);
-    held = err < 0.02 && ufr < 0.05 ? held + 1 : 0;
-    if (sim.steps_done() % 5000 == 0)
-      std::fprintf(stderr, "  step %llu  t %.4f s  phi %.3f  stress err %.3f  ufr %.3g  (%.0f s)\n",
-                   static_cast<unsigned long long>(sim.steps_done()), sim.time(),
-                   solid_volume(sim.elements()) / box.volume(), err, ufr,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (held >= 10) break;
-  }
-  std::fprintf(stderr, "prepared %s in %llu steps: phi %.3f\n", c.name.c_str(),
-               static_cast<unsigned long long>(sim.steps_done()),
-               solid_volume(sim.elements()) / box.volume());
+  std::fprintf(stderr, "preparing %s: %zu elements, dt %.3g s, phi %.3f\n", c.name.c_str(),
+               sim.elements().size(), sim.time_step(), solid / box.volume());
+  const PreparationCheck last =
+      prepare_triaxial(sim, box, servo, criteria, [&](const PreparationCheck& k) {
+        if (k.step % 2000 == 0)
+          std::fprintf(
+              stderr, "  step %llu  t %.4f s  phi %.3f  stress err %.3f  ufr %.3g  (%.0f s)\n",
+              static_cast<unsigned long long>(k.step), sim.time(), solid / box.volume(),
+              k.stress_error, k.unbalanced_force,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      });
+  std::fprintf(
+      stderr,
+      "prepared %s (%s) in %llu steps, %.0f s: phi %.4f, Z %.3f, stress err %.4f, ufr %.3g, "
+      "walls [Pa] top %.4g x %.4g %.4g y %.4g %.4g\n",
+      c.name.c_str(), last.at_rest ? "at rest" : "NOT at rest: step budget spent",
+      static_cast<unsigned long long>(sim.steps_done()),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      solid / box.volume(), coordination(sim), last.stress_error, last.unbalanced_force,
+      box.stress(BoxWall::top), box.stress(BoxWall::x_min), box.stress(BoxWall::x_max),
+      box.stress(BoxWall::y_min), box.stress(BoxWall::y_max));
   return capture(sim, side);
 }
 
@@ -260,9 +262,9 @@ Cached cached_packing(const std::string& name, const std::string& dir) {
   if (name == "b") {
     c = tile(cached_packing("a", dir), 5, 2, 1);
   } else if (name == "a") {
-    c = prepare({"a", 25.0, 10, 550, 0.05});
+    c = prepare({"a", 25.0, 10, 550, 0.11});  // ~0.9 of the random-placement jamming fraction
   } else if (name == "c") {
-    c = prepare({"c", 1.0, 1, 5000, 0.2});
+    c = prepare({"c", 1.0, 1, 5000, 0.3});  // ~0.85 of the jamming fraction of spheres
   } else {
     throw std::invalid_argument("unknown case " + name);
   }

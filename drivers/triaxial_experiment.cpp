@@ -49,6 +49,61 @@ double servo_stress_error(const TriaxialBox& box, double p, bool include_top) {
 
 }  // namespace
 
+TriaxialStart triaxial_start(const ExperimentConfig& config) {
+  const TriaxialConfig& tx = config.triaxial;
+  Packing packing;
+  try {
+    packing = generate_packing(packing_spec(config));
+  } catch (const PackingError& e) {
+    throw ConfigError(config.source_file, "triaxial.initial_solid_fraction",
+                      fmt::format("{}", tx.initial_solid_fraction), e.what());
+  }
+  TriaxialStart start;
+  start.box_side = packing.box_side;
+  start.servo_max_speed =
+      tx.servo_max_speed ? *tx.servo_max_speed : default_servo_max_speed(start.box_side);
+  start.config = config;
+  if (!start.config.numerics.impact_speed)
+    start.config.numerics.impact_speed = start.servo_max_speed;
+  start.setup.elements = std::move(packing.elements);
+  start.setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(start.box_side));
+  return start;
+}
+
+PreparationCriteria preparation_criteria(const TriaxialConfig& tx, double dt) {
+  PreparationCriteria c;
+  c.damping = tx.preparation_damping;
+  c.stress_tolerance = tx.preparation_tolerance;
+  c.force_ratio = tx.preparation_force_ratio;
+  c.check_every = 100;
+  c.hold_checks = 10;  // criteria must hold over 10 consecutive checks (1000 steps)
+  c.max_steps = steps_for(tx.preparation_max_time, dt);
+  return c;
+}
+
+PreparationCheck prepare_triaxial(Simulation& sim, TriaxialBox& box, const ServoParams& servo,
+                                  const PreparationCriteria& criteria,
+                                  const std::function<void(const PreparationCheck&)>& on_check) {
+  sim.set_global_damping(criteria.damping);
+  const double dt = sim.time_step();
+  PreparationCheck check;
+  while (true) {
+    box.update_velocities(servo, dt);
+    sim.step();
+    const std::uint64_t k = sim.steps_done();
+    if (k % criteria.check_every != 0) continue;
+    check.step = k;
+    check.stress_error = servo_stress_error(box, servo.pressure, true);
+    check.unbalanced_force = unbalanced_force_ratio(sim);
+    const bool ok = check.stress_error < criteria.stress_tolerance &&
+                    check.unbalanced_force < criteria.force_ratio;
+    check.held = ok ? check.held + 1 : 0;
+    check.at_rest = check.held >= criteria.hold_checks;
+    if (on_check) on_check(check);
+    if (check.at_rest || k >= criteria.max_steps) return check;
+  }
+}
+
 RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunOptions& options) {
   RunSummary summary;
   summary.threads = resolve_threads(options.threads, config_in.threads);
@@ -57,22 +112,11 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   const double p = tx.confining_pressure;
 
   // 1. The packing (bad input when random placement cannot reach the fraction).
-  Packing packing;
-  try {
-    packing = generate_packing(packing_spec(config_in));
-  } catch (const PackingError& e) {
-    throw ConfigError(config_in.source_file, "triaxial.initial_solid_fraction",
-                      fmt::format("{}", tx.initial_solid_fraction), e.what());
-  }
-  const double side = packing.box_side;
-  const double max_speed = tx.servo_max_speed ? *tx.servo_max_speed : default_servo_max_speed(side);
-  ExperimentConfig config = config_in;
-  if (!config.numerics.impact_speed) config.numerics.impact_speed = max_speed;
-
-  SimulationSetup setup;
-  setup.elements = std::move(packing.elements);
-  setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(side));
-  Simulation sim(config, std::move(setup));
+  TriaxialStart start = triaxial_start(config_in);
+  const double side = start.box_side;
+  const double max_speed = start.servo_max_speed;
+  const ExperimentConfig config = start.config;
+  Simulation sim(config, std::move(start.setup));
   TriaxialBox box(sim.walls());
   const ServoParams servo = servo_params(config, p, max_speed, sim.elements().mass[0]);
   const double dt = sim.time_step();
@@ -144,54 +188,45 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   };
 
   // 3. Preparation: five servo walls at p, bottom fixed, until at rest.
-  sim.set_global_damping(tx.preparation_damping);
   Progress progress(options.quiet);
-  const std::uint64_t check_every = 100;
-  const int hold_checks = 10;  // criteria must hold over 10 consecutive checks (1000 steps)
-  int held = 0;
-  const std::uint64_t max_prep_steps = steps_for(tx.preparation_max_time, dt);
-  while (true) {
-    box.update_velocities(servo, dt);
-    sim.step();
-    const std::uint64_t k = sim.steps_done();
-    if (k % check_every != 0) continue;
+  const PreparationCriteria criteria = preparation_criteria(tx, dt);
+  const std::uint64_t max_prep_steps = criteria.max_steps;
+  const std::uint64_t check_every = criteria.check_every;
+  auto on_check = [&](const PreparationCheck& c) {
+    const std::uint64_t k = c.step;
     if (!state_is_finite(sim.elements()))
       fail(
           fmt::format("the state became non-finite during preparation at t = {:.6g} s: lower "
                       "numerics.time_step_safety",
                       sim.time()));
-    const double stress_error = servo_stress_error(box, p, true);
-    const double ufr = unbalanced_force_ratio(sim);
-    const bool at_rest =
-        stress_error < tx.preparation_tolerance && ufr < tx.preparation_force_ratio;
-    held = at_rest ? held + 1 : 0;
     if (k % (10 * check_every) == 0) {
       out.append_scalar("/preparation/time", sim.time());
       out.append_scalar("/preparation/stress_axial", box.stress(BoxWall::top));
       out.append_scalar("/preparation/stress_lateral", box.lateral_stress());
       out.append_scalar("/preparation/solid_fraction", fiber_volume / box.volume());
       out.append_scalar("/preparation/kinetic_energy", sim.kinetic_energy());
-      out.append_scalar("/preparation/unbalanced_force", ufr);
+      out.append_scalar("/preparation/unbalanced_force", c.unbalanced_force);
       out.flush();
     }
     if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0)
       thermo("preparing", 0.0);
     // Preparation ends when the criteria hold, so its share of preparation_max_time only
     // bounds the time left.
-    progress.update(std::min(1.0, static_cast<double>(k) / max_prep_steps), k,
-                    fmt::format("preparing  phi {:.3f}  stress err {:.1f}%  ufr {:.2e}",
-                                fiber_volume / box.volume(), 100 * stress_error, ufr),
-                    true);
-    if (held >= hold_checks) break;
-    if (k >= max_prep_steps)
-      fail(
-          fmt::format("preparation did not come to rest within triaxial.preparation_max_time = {} "
-                      "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
-                      "{:.3g} (need {:.3g}); raise preparation_max_time or set "
-                      "triaxial.preparation_damping",
-                      tx.preparation_max_time, 100 * stress_error, 100 * tx.preparation_tolerance,
-                      ufr, tx.preparation_force_ratio));
-  }
+    progress.update(
+        std::min(1.0, static_cast<double>(k) / max_prep_steps), k,
+        fmt::format("preparing  phi {:.3f}  stress err {:.1f}%  ufr {:.2e}",
+                    fiber_volume / box.volume(), 100 * c.stress_error, c.unbalanced_force),
+        true);
+  };
+  const PreparationCheck last = prepare_triaxial(sim, box, servo, criteria, on_check);
+  if (!last.at_rest)
+    fail(fmt::format(
+        "preparation did not come to rest within triaxial.preparation_max_time = {} "
+        "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
+        "{:.3g} (need {:.3g}); raise preparation_max_time or set "
+        "triaxial.preparation_damping",
+        tx.preparation_max_time, 100 * last.stress_error, 100 * tx.preparation_tolerance,
+        last.unbalanced_force, tx.preparation_force_ratio));
   progress.finish(sim.steps_done(), "prepared");
   thermo("prepared", 0.0);
   const double h0 = box.size().z();

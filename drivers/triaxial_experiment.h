@@ -5,8 +5,12 @@
 // walls keep the pressure, until final_strain. Writes the contract's triaxial result file.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+
 #include "boundary/triaxial_box.h"
 #include "drivers/run_options.h"
+#include "drivers/simulation.h"
 #include "io/config.h"
 
 namespace fiberdem {
@@ -24,5 +28,51 @@ double default_servo_max_speed(double box_side);
 /// max_speed (m/s) and element mass (kg; the contact-damping estimate uses it).
 ServoParams servo_params(const ExperimentConfig& config, double pressure, double max_speed,
                          double element_mass);
+
+/// Step 1 of the test: the generated packing in the cube [0, box_side]^3 of six walls.
+struct TriaxialStart {
+  ExperimentConfig config;       ///< the input, numerics.impact_speed set to the servo cap if unset
+  SimulationSetup setup;         ///< the packing's elements and the six walls (BoxWall order)
+  double box_side = 0.0;         ///< m
+  double servo_max_speed = 0.0;  ///< m/s: triaxial.servo_max_speed or the default
+};
+
+/// Generates the packing of a triaxial config and its box. Throws ConfigError when random
+/// placement cannot reach triaxial.initial_solid_fraction.
+TriaxialStart triaxial_start(const ExperimentConfig& config);
+
+/// When preparation is at rest: every servo wall's stress within stress_tolerance of p and
+/// the unbalanced-force ratio below force_ratio, at hold_checks consecutive checks made
+/// every check_every steps; at most max_steps steps.
+struct PreparationCriteria {
+  double damping = 0.0;  ///< global damping during preparation, 1/s
+  double stress_tolerance = 0.02;
+  double force_ratio = 0.05;
+  std::uint64_t check_every = 100;
+  int hold_checks = 10;
+  std::uint64_t max_steps = 0;
+};
+
+/// The criteria of a triaxial config's preparation at time step dt (check every 100 steps,
+/// 10 checks held, max_steps from preparation_max_time).
+PreparationCriteria preparation_criteria(const TriaxialConfig& triaxial, double dt);
+
+/// The state of the preparation at a check.
+struct PreparationCheck {
+  std::uint64_t step = 0;         ///< sim.steps_done()
+  double stress_error = 0.0;      ///< largest |stress - p| / p of the five servo walls
+  double unbalanced_force = 0.0;  ///< unbalanced_force_ratio(sim)
+  int held = 0;                   ///< consecutive checks at rest, this one included
+  bool at_rest = false;           ///< held >= hold_checks
+};
+
+/// The preparation (step 2): sets the global damping, then steps with the box's servo walls
+/// at servo.pressure until the criteria hold or max_steps are done. on_check (if set) sees
+/// every check and may throw to stop. The caller restores the damping afterwards. Returns
+/// the last check: at_rest is false when max_steps ran out first.
+PreparationCheck prepare_triaxial(
+    Simulation& sim, TriaxialBox& box, const ServoParams& servo,
+    const PreparationCriteria& criteria,
+    const std::function<void(const PreparationCheck&)>& on_check = {});
 
 }  // namespace fiberdem
