@@ -74,19 +74,29 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
   if (nw == 0) return;
   if (nw != walls_ || state_.size() != 2 * nw * s.size()) reset(s.size(), nw);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  // Invariant kept below: a slot that is not touching holds a zero state, force and
+  // stiffness, so an element far from a wall (most element-wall pairs of a box) costs one
+  // plane distance and no writes unless it has just left the wall.
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t e = 0; e < n; ++e) {
-    const Capsule c = make_capsule(s.position[e], s.orientation[e], s.half_length[e], s.radius[e]);
+    Capsule c{s.position[e], Vec3::UnitZ(), s.half_length[e], s.radius[e]};
+    bool have_axis = false;  // the axis (a quaternion rotation) only when some wall is near
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t slot = static_cast<std::size_t>(e) * nw + w;
       // Centre farther from the plane than the half length plus the radius: neither end
-      // can touch (most element-wall pairs of a box); skip the geometry.
+      // can touch; skip the geometry.
       const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
       const bool near = height <= c.half_length + c.radius;
+      const bool was_touching = touching_[2 * slot] || touching_[2 * slot + 1];
+      if (!near && !was_touching) continue;
       bool touched[2] = {false, false};
       Vec3 on_wall = Vec3::Zero();
       if (near) {
+        if (!have_axis) {
+          c.axis = body_axis(s.orientation[e]);
+          have_axis = true;
+        }
         const PlaneContacts pc = segment_plane(c, walls[w].plane);
         const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
         for (int k = 0; k < pc.count; ++k) {
@@ -107,25 +117,31 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
       }
       for (int end = 0; end < 2; ++end) {
         const std::size_t h = 2 * slot + static_cast<std::size_t>(end);
-        touching_[h] = touched[end] ? 1 : 0;
-        if (!touched[end]) {
+        if (!touched[end] && touching_[h]) {
           state_[h] = PairState{};
           normal_force_[h] = 0.0;
           stiffness_[h] = 0.0;
         }
+        touching_[h] = touched[end] ? 1 : 0;
       }
       force_on_wall_[slot] = on_wall;
     }
     s.force[e] += f;
     s.torque[e] += t;
   }
+  // Wall totals in ascending element order (fixed: the same sums on any thread count);
+  // slots without contact hold zeros (the invariant above) and are skipped.
   for (std::size_t w = 0; w < nw; ++w) {
     Wall& wall = walls[w];
     wall.force.setZero();
     wall.normal_stiffness = 0.0;
     wall.contacts = 0;
-    for (std::size_t e = 0; e < s.size(); ++e) {
+  }
+  for (std::size_t e = 0; e < s.size(); ++e) {
+    for (std::size_t w = 0; w < nw; ++w) {
       const std::size_t slot = e * nw + w;
+      if (!touching_[2 * slot] && !touching_[2 * slot + 1]) continue;
+      Wall& wall = walls[w];
       wall.force += force_on_wall_[slot];
       for (int end = 0; end < 2; ++end) {
         wall.normal_stiffness += stiffness_[2 * slot + end];

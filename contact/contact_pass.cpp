@@ -18,7 +18,7 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   force_first_.assign(n, Vec3::Zero());
   torque_first_.assign(n, Vec3::Zero());
   torque_second_.assign(n, Vec3::Zero());
-  new_state_.assign(n, PairState{});
+  axis_.resize(s.size());
   contacts_per_element_.assign(s.size(), 0);
 }
 

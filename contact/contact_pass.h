@@ -34,13 +34,17 @@ class ContactPass {
   template <class Model>
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
-  /// Per slot, after compute(): counted contact, normal force (N), force on pairs()[k].i.
+  /// Per slot, after compute(): counted contact, normal force (N), force on pairs()[k].i,
+  /// geometry. Only slots with active()[k] hold this step's values (the others are left
+  /// as they were: writing them would cost as much as a contact's law).
   const std::vector<std::uint8_t>& active() const { return active_; }
   const std::vector<double>& normal_force() const { return normal_force_; }
   const std::vector<Vec3>& force_on_first() const { return force_first_; }
   const std::vector<ContactGeometry>& geometry() const { return geometry_; }
   /// Counted contacts of each element (coordination), after compute().
   const std::vector<std::uint32_t>& contacts_per_element() const { return contacts_per_element_; }
+  /// After compute(): the state of every active slot (history().state of a slot with
+  /// touching = 0 is stale and is never read).
   const PairHistory& history() const { return history_; }
   std::size_t active_count() const;
 
@@ -55,7 +59,7 @@ class ContactPass {
   std::vector<std::uint8_t> active_;
   std::vector<double> normal_force_;
   std::vector<Vec3> force_first_, torque_first_, torque_second_;
-  std::vector<PairState> new_state_;
+  std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
 };
 
@@ -68,32 +72,37 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                           double dt) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
+  const std::ptrdiff_t elements = static_cast<std::ptrdiff_t>(s.size());
+  // Each element's axis once (each element is in ~10 listed pairs).
+#pragma omp parallel for schedule(static) if (parallel_worth(elements))
+  for (std::ptrdiff_t e = 0; e < elements; ++e)
+    axis_[e] = body_axis(s.orientation[e]);
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-    // Bounding spheres apart: no contact, skip the full geometry (most listed pairs).
+    // Bounding spheres apart: no contact (cheapest test; exact for spheres).
     const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
     if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
       geometry_[k].touching = false;
       continue;
     }
-    geometry_[k] = segment_segment(element_capsule(s, a), element_capsule(s, b));
+    // Otherwise the closest axis points decide before any more of the geometry is computed
+    // or written (a third to a half of the listed pairs are apart).
+    const Capsule ca{s.position[a], axis_[a], s.half_length[a], s.radius[a]};
+    const Capsule cb{s.position[b], axis_[b], s.half_length[b], s.radius[b]};
+    if (!touching_geometry(ca, cb, geometry_[k])) geometry_[k].touching = false;
   }
   find_active(s, list);
+  // The law on the counted pairs. The history is updated in place: slot k reads and writes
+  // only its own state, and the joint hand-off reads the state of slots that are not
+  // counted this step (so not written), which keeps the loop free of races.
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    if (!active_[k]) {
-      new_state_[k] = PairState{};
-      normal_force_[k] = 0.0;
-      force_first_[k].setZero();
-      torque_first_[k].setZero();
-      torque_second_[k].setZero();
-      continue;
-    }
+    if (!active_[k]) continue;
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-    PairState state = history_.state[k];
+    PairState state = history_.touching[k] ? history_.state[k] : PairState{};
     if (!history_.touching[k]) {
       // A new contact: inherit the spring of the same partner's contact on the element
       // across a joint, if that one was active last step and has just ended.
@@ -108,7 +117,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                                                   s.velocity[b], s.angular_velocity[b]);
     const double mass_eff = s.mass[a] * s.mass[b] / (s.mass[a] + s.mass[b]);
     const auto r = model.force(g, motion, state, mass_eff, dt);
-    new_state_[k] = r.state;
+    history_.state[k] = r.state;
     normal_force_[k] = r.normal_force;
     if (swapped_[k]) {
       force_first_[k] = -r.force_on_i;
@@ -120,7 +129,6 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
       torque_second_[k] = r.torque_on_j;
     }
   }
-  history_.state.swap(new_state_);
   history_.touching = active_;
   gather(s, list);
 }

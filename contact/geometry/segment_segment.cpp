@@ -235,6 +235,78 @@ ContactPattern pattern_of(const Capsule& a, double u, const Capsule& b, double w
   return ContactPattern::side_side;
 }
 
+// Step 1 of segment_segment: the closest points of the axes and their distance.
+struct AxisStep {
+  Vec3 axis_cross;
+  double sin2;
+  AxisPoints ax;
+  Vec3 p, pq;  // P, and Q - P
+  double distance, radius_sum;
+};
+
+AxisStep axis_step(const Capsule& a, const Capsule& b) {
+  AxisStep st;
+  st.axis_cross = a.axis.cross(b.axis);
+  st.sin2 = st.axis_cross.squaredNorm();
+  st.ax = closest_on_axes(a, b, st.axis_cross, st.sin2);
+  st.p = a.centre + st.ax.u * a.axis;
+  const Vec3 q = b.centre + st.ax.w * b.axis;
+  st.pq = q - st.p;
+  st.distance = st.pq.norm();
+  st.radius_sum = a.radius + b.radius;
+  return st;
+}
+
+// Steps 2-4 from step 1.
+ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step);
+
+// segment_segment for two spheres (half lengths 0), the same arithmetic with what is
+// known in advance folded in: P and Q are the centres (s = t = 0, end_end), the cap
+// weights are 1 (a sphere is all cap), so the relative curvature is isotropic,
+// K = 1/r_i + 1/r_j with M = 0, the chord is not searched (its weight is the anisotropy,
+// ~1e-16 here) and the point is x0. Every expression that remains is the general path's,
+// term for term, so the result is bit-identical (tested).
+ContactGeometry sphere_sphere(const Capsule& a, const Capsule& b) {
+  const Vec3 axis_cross = a.axis.cross(b.axis);
+  const double sin2 = axis_cross.squaredNorm();
+  const Vec3 pq = b.centre - a.centre;
+  const double distance = pq.norm();
+  const double radius_sum = a.radius + b.radius;
+
+  ContactGeometry g;
+  g.normal = distance > kMeetingFraction * radius_sum
+                 ? Vec3(pq / distance)
+                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
+  g.overlap = radius_sum - distance;
+  g.touching = g.overlap > 0.0;
+  g.s = 0.0;
+  g.t = 0.0;
+  g.pattern = ContactPattern::end_end;
+  g.crossing_sine = std::min(1.0, std::sqrt(sin2));
+  g.point = a.centre + (a.radius - 0.5 * g.overlap) * g.normal;
+  if (g.touching) {
+    // relative_curvature with c_i = c_j = 0: M = 0, spread = 0, trace_gap = k_sum.
+    const double k_i = 1.0 / a.radius, k_j = 1.0 / b.radius, k_sum = k_i + k_j;
+    const double k_max = k_sum - 0.5 * (0.0 + 0.0 - 0.0);
+    const double det = k_sum * (k_i + k_j) + 0.0;
+    const double k_min = std::clamp(det / k_max, 0.0, k_max);
+    const double anisotropy = (k_max - k_min) / (k_max + k_min);
+    if (anisotropy >= kNegligibleAnisotropy) return segment_segment_general(a, b);
+    // The blend of an empty chord with the isotropic one (anisotropy < kIsotropyBlend).
+    const double own = anisotropy / kIsotropyBlend;
+    const double isotropic_length = 2.0 * std::sqrt(2.0 * g.overlap / (0.5 * (k_min + k_max)));
+    g.line_length = own * 0.0 + (1.0 - own) * isotropic_length;
+    g.line_depth_integral = own * 0.0 + (1.0 - own) * (2.0 / 3.0) * isotropic_length * g.overlap;
+    g.cap_weight_i = 1.0;
+    g.cap_weight_j = 1.0;
+    g.curvature_min = k_min;
+    g.curvature_max = k_max;
+  }
+  g.lever_i = g.point - a.centre;
+  g.lever_j = g.point - b.centre;
+  return g;
+}
+
 }  // namespace
 
 double distance_to_axis(const Capsule& c, const Vec3& x) {
@@ -249,15 +321,43 @@ AxisParameters closest_axis_parameters(const Capsule& a, const Capsule& b) {
           b.half_length > 0.0 ? p.w / b.half_length : 0.0};
 }
 
+bool capsules_touch(const Capsule& a, const Capsule& b) {
+  const AxisStep step = axis_step(a, b);
+  return step.radius_sum - step.distance > 0.0;
+}
+
+bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out) {
+  if (a.half_length == 0.0 && b.half_length == 0.0) {
+    // Spheres: touching is radius_sum - |centre distance| > 0 in sphere_sphere.
+    if (!(a.radius + b.radius - (b.centre - a.centre).norm() > 0.0)) return false;
+    out = sphere_sphere(a, b);
+    return true;
+  }
+  const AxisStep step = axis_step(a, b);
+  if (!(step.radius_sum - step.distance > 0.0)) return false;
+  out = segment_segment_from(a, b, step);
+  return true;
+}
+
 ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
-  const Vec3 axis_cross = a.axis.cross(b.axis);
-  const double sin2 = axis_cross.squaredNorm();
-  const AxisPoints ax = closest_on_axes(a, b, axis_cross, sin2);
-  const Vec3 p = a.centre + ax.u * a.axis;
-  const Vec3 q = b.centre + ax.w * b.axis;
-  const Vec3 pq = q - p;
-  const double distance = pq.norm();
-  const double radius_sum = a.radius + b.radius;
+  if (a.half_length == 0.0 && b.half_length == 0.0) return sphere_sphere(a, b);
+  return segment_segment_general(a, b);
+}
+
+ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b) {
+  return segment_segment_from(a, b, axis_step(a, b));
+}
+
+namespace {
+
+ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step) {
+  const Vec3& axis_cross = step.axis_cross;
+  const double sin2 = step.sin2;
+  const AxisPoints& ax = step.ax;
+  const Vec3& p = step.p;
+  const Vec3& pq = step.pq;
+  const double distance = step.distance;
+  const double radius_sum = step.radius_sum;
 
   ContactGeometry g;
   g.normal = distance > kMeetingFraction * radius_sum
@@ -348,5 +448,7 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
   g.lever_j = g.point - b.centre;
   return g;
 }
+
+}  // namespace
 
 }  // namespace fiberdem

@@ -39,6 +39,20 @@ namespace fiberdem {
 /// crossing_sine, point (= x0) and the levers are filled.
 ContactGeometry segment_segment(const Capsule& a, const Capsule& b);
 
+/// segment_segment without the shortcut for two spheres (which gives the same bits): for
+/// tests of that shortcut.
+ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b);
+
+/// When the capsules touch, sets out = segment_segment(a, b) and returns true; else returns
+/// false and leaves out alone. Bit-identical to segment_segment, without computing (or
+/// writing) a geometry for pairs that are apart: the contact pass's entry point.
+bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out);
+
+/// Whether the capsules touch: exactly segment_segment(a, b).touching (the same closest
+/// points and the same arithmetic), at the cost of step 1 alone. The contact pass calls
+/// it first, since most listed pairs are apart.
+bool capsules_touch(const Capsule& a, const Capsule& b);
+
 /// Axial parameters (s on a, t on b, each in [-1, 1], 0 for a sphere) of the closest
 /// points of the two axis segments. Step 1 above; exposed for tests and neighbor search.
 struct AxisParameters {

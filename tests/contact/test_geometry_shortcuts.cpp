@@ -1,0 +1,108 @@
+// The contact pass's shortcuts give the same bits as the general geometry: the sphere-sphere
+// path of segment_segment against segment_segment_general, and capsules_touch and
+// touching_geometry against segment_segment, on random pairs concentrated around first touch (where
+// a different decision would show).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "contact/geometry/segment_segment.h"
+
+using namespace fiberdem;
+
+namespace {
+
+// Bitwise equality of two doubles (0.0 and -0.0 differ; no NaN is expected here).
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+}
+
+bool same_geometry(const ContactGeometry& a, const ContactGeometry& b) {
+  return a.touching == b.touching && same_bits(a.normal, b.normal) &&
+         same_bits(a.overlap, b.overlap) && same_bits(a.point, b.point) &&
+         same_bits(a.lever_i, b.lever_i) && same_bits(a.lever_j, b.lever_j) &&
+         same_bits(a.s, b.s) && same_bits(a.t, b.t) && a.pattern == b.pattern &&
+         same_bits(a.crossing_sine, b.crossing_sine) && same_bits(a.line_length, b.line_length) &&
+         same_bits(a.line_depth_integral, b.line_depth_integral) &&
+         same_bits(a.cap_weight_i, b.cap_weight_i) && same_bits(a.cap_weight_j, b.cap_weight_j) &&
+         same_bits(a.curvature_min, b.curvature_min) && same_bits(a.curvature_max, b.curvature_max);
+}
+
+Vec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+}  // namespace
+
+TEST_CASE("segment_segment: the sphere-sphere path is bit-identical to the general path",
+          "[contact][segment_segment]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Capsule a, b;
+    a.radius = 1e-3 * (0.5 + u(rng));
+    b.radius = k % 3 == 0 ? a.radius : 1e-3 * (0.5 + u(rng));
+    a.axis = random_unit(rng);
+    b.axis = random_unit(rng);
+    a.centre = Vec3(u(rng), u(rng), u(rng)) * 0.1;
+    // Centre distances from deep overlap (0.5 of the radius sum) to just apart (1.05).
+    const double gap = (a.radius + b.radius) * (0.5 + 0.55 * u(rng));
+    b.centre = a.centre + gap * random_unit(rng);
+    if (k % 97 == 0) b.centre = a.centre;  // coincident centres: the meeting-axes normal
+    const ContactGeometry fast = segment_segment(a, b);
+    const ContactGeometry general = segment_segment_general(a, b);
+    touching += general.touching ? 1 : 0;
+    INFO("pair " << k);
+    REQUIRE(same_geometry(fast, general));
+  }
+  // The draw makes about 9 in 11 pairs touch: both branches are exercised.
+  CHECK(touching > 10000);
+  CHECK(touching < 20000);
+}
+
+TEST_CASE("capsules_touch and touching_geometry decide exactly as segment_segment",
+          "[contact][segment_segment]") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int touching = 0, near = 0;
+  for (int k = 0; k < 50000; ++k) {
+    Capsule a, b;
+    a.radius = 1.2e-3;
+    b.radius = k % 2 ? 1.2e-3 : 1e-3 * (0.5 + u(rng));
+    a.half_length = k % 7 == 0 ? 0.0 : 5e-3 * u(rng);
+    b.half_length = k % 5 == 0 ? 0.0 : 5e-3 * u(rng);
+    a.axis = random_unit(rng);
+    // Every fourth pair nearly parallel (tilts down to 1e-12 rad), the hard case of the
+    // closest points.
+    b.axis = k % 4 == 0
+                 ? Vec3(a.axis + std::pow(10.0, -12.0 * u(rng)) * random_unit(rng)).normalized()
+                 : random_unit(rng);
+    a.centre = Vec3(u(rng), u(rng), u(rng)) * 0.1;
+    // Place b so that its closest axis distance to a is the radius sum times a factor in
+    // [0.9, 1.1], or, every tenth pair, within 1e-14 relative of first touch.
+    b.centre = a.centre + 0.02 * random_unit(rng);
+    const ContactGeometry probe = segment_segment(a, b);
+    const double target = (a.radius + b.radius) *
+                          (k % 10 == 0 ? 1.0 + 1e-14 * (2.0 * u(rng) - 1.0) : 0.9 + 0.2 * u(rng));
+    b.centre += (target - (a.radius + b.radius - probe.overlap)) * probe.normal;
+    const ContactGeometry g = segment_segment(a, b);
+    touching += g.touching ? 1 : 0;
+    near += std::abs(g.overlap) < 1e-12 * (a.radius + b.radius) ? 1 : 0;
+    INFO("pair " << k);
+    REQUIRE(capsules_touch(a, b) == g.touching);
+    ContactGeometry out;
+    out.overlap = 123.0;  // a marker: left alone when apart
+    REQUIRE(touching_geometry(a, b, out) == g.touching);
+    REQUIRE((g.touching ? same_geometry(out, g) : out.overlap == 123.0));
+  }
+  CHECK(touching > 10000);
+  CHECK(near > 1000);  // ~5000 pairs placed within ~1e-14 of touching
+}
