@@ -16,6 +16,12 @@
 
 namespace fiberdem {
 
+/// Steps between reorderings in the run drivers (Simulation::set_reorder_interval; the
+/// Simulation itself defaults to none). Chosen by measurement, docs/benchmarks.md: a
+/// reordering costs about one neighbor-list build and locality decays over thousands of
+/// steps in a dense packing.
+inline constexpr std::uint64_t kRunReorderInterval = 500;
+
 /// The new element order (order[new] = old) that sorts fibers by the Morton key of their
 /// centroids (ties by the old fiber index, so the order is deterministic).
 std::vector<std::uint32_t> fiber_morton_order(const ElementStore& store);

@@ -1,7 +1,12 @@
 #include "drivers/measurements.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+
+#include "contact/pair_history.h"
+#include "core/element_order.h"
 
 namespace fiberdem {
 
@@ -12,7 +17,8 @@ double solid_volume(const ElementStore& s) {
     const std::size_t first = s.first[f];
     const double r = s.radius[first];
     double axis = 0.0;
-    for (std::size_t i = first; i < s.first[f + 1]; ++i) axis += 2.0 * s.half_length[i];
+    for (std::size_t i = first; i < s.first[f + 1]; ++i)
+      axis += 2.0 * s.half_length[i];
     v += pi * r * r * axis + 4.0 / 3.0 * pi * r * r * r;
   }
   return v;
@@ -73,11 +79,20 @@ Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
 }
 
 std::vector<double> contact_normal_forces(const Simulation& sim) {
-  std::vector<double> out;
+  // Sorted by the pair's stable ids, so the file does not depend on the slot order (which
+  // follows the store's reorderings).
+  std::vector<std::pair<PairKey, double>> keyed;
   const auto& active = sim.contacts().active();
   const auto& fn = sim.contacts().normal_force();
+  const auto& pairs = sim.neighbors().pairs();
   for (std::size_t k = 0; k < active.size(); ++k)
-    if (active[k]) out.push_back(fn[k]);
+    if (active[k]) keyed.emplace_back(pair_key(sim.elements(), pairs[k].i, pairs[k].j), fn[k]);
+  std::sort(keyed.begin(), keyed.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> out;
+  out.reserve(keyed.size());
+  for (const auto& entry : keyed)
+    out.push_back(entry.second);
   return out;
 }
 
@@ -86,7 +101,8 @@ std::vector<double> normalized_bond_forces(const Simulation& sim) {
   const BondStore& b = sim.bonds();
   const double e = sim.config().material.youngs_modulus;
   std::vector<double> out;
-  for (std::size_t i = 0; i < b.size(); ++i) {
+  // Bonds by the id of their lower element (the set-up order, whatever the reorderings).
+  for (std::uint32_t i : id_order(s)) {
     if (!b.active[i]) continue;
     const double r = 0.5 * (s.radius[i] + s.radius[i + 1]);
     out.push_back(b.axial_force[i] / (e * std::numbers::pi * r * r));
@@ -98,7 +114,13 @@ std::vector<double> fiber_polyline_points(const ElementStore& s) {
   std::vector<double> out;
   out.reserve(3 * (s.size() + s.fiber_count()));
   auto push = [&](const Vec3& p) { out.insert(out.end(), {p.x(), p.y(), p.z()}); };
-  for (std::size_t f = 0; f < s.fiber_count(); ++f) {
+  // Fibers in set-up order: by the id of their first element (whole fibers move).
+  std::vector<std::size_t> fibers(s.fiber_count());
+  for (std::size_t f = 0; f < fibers.size(); ++f)
+    fibers[f] = f;
+  std::sort(fibers.begin(), fibers.end(),
+            [&](std::size_t a, std::size_t b) { return s.id[s.first[a]] < s.id[s.first[b]]; });
+  for (std::size_t f : fibers) {
     const std::size_t first = s.first[f], last = s.first[f + 1];
     auto end_point = [&](std::size_t i, double sign) {
       return Vec3(s.position[i] + sign * s.half_length[i] * body_axis(s.orientation[i]));

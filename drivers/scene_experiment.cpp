@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/element_order.h"
+#include "core/reorder.h"
 #include "drivers/progress.h"
 #include "drivers/run_error.h"
 #include "drivers/run_record.h"
@@ -24,9 +26,10 @@ int resolve_threads(int option_threads, int config_threads) {
 
 namespace {
 
+// Bonds by the id of their lower element (the set-up order, whatever the reorderings).
 std::vector<double> bond_axial_forces(const Simulation& sim) {
   std::vector<double> f;
-  for (std::size_t i = 0; i < sim.bonds().size(); ++i)
+  for (std::uint32_t i : id_order(sim.elements()))
     if (sim.bonds().active[i]) f.push_back(sim.bonds().axial_force[i]);
   return f;
 }
@@ -39,13 +42,13 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
   omp_set_num_threads(summary.threads);
 
   Simulation sim(config);
+  sim.set_reorder_interval(kRunReorderInterval);  // the file is in id order regardless
   const double dt = sim.time_step();
   const std::uint64_t total_steps = steps_for(config.duration, dt);
   // Sample every output.sample_time (positions included), or 100 times per run.
   const bool with_positions = config.output.sample_time.has_value();
-  const std::uint64_t sample_every =
-      with_positions ? steps_for(*config.output.sample_time, dt)
-                     : std::max<std::uint64_t>(1, total_steps / 100);
+  const std::uint64_t sample_every = with_positions ? steps_for(*config.output.sample_time, dt)
+                                                    : std::max<std::uint64_t>(1, total_steps / 100);
 
   summary.result_path = result_path(config, options);
   Provenance prov = opening_provenance(config, summary.threads, dt, sim.elements().size());
@@ -95,11 +98,11 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
   out.write_dataset("/final/bond_axial_force", fb, {fb.size()});
   finish("completed");
   progress.finish(summary.steps, fmt::format("t = {:.4g} s", sim.time()));
-  spdlog::info("wrote {} ({:.3g} s, {:.3g} element-steps/s)", summary.result_path,
-               summary.wall_seconds,
-               summary.wall_seconds > 0
-                   ? static_cast<double>(summary.steps) * sim.elements().size() / summary.wall_seconds
-                   : 0.0);
+  spdlog::info(
+      "wrote {} ({:.3g} s, {:.3g} element-steps/s)", summary.result_path, summary.wall_seconds,
+      summary.wall_seconds > 0
+          ? static_cast<double>(summary.steps) * sim.elements().size() / summary.wall_seconds
+          : 0.0);
   return summary;
 }
 

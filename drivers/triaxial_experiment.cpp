@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "boundary/triaxial_box.h"
+#include "core/reorder.h"
 #include "drivers/measurements.h"
 #include "drivers/packing_generator.h"
 #include "drivers/progress.h"
@@ -117,6 +118,7 @@ RunSummary run_triaxial_experiment(const ExperimentConfig& config_in, const RunO
   const double max_speed = start.servo_max_speed;
   const ExperimentConfig config = start.config;
   Simulation sim(config, std::move(start.setup));
+  sim.set_reorder_interval(kRunReorderInterval);  // the file is in id order regardless
   TriaxialBox box(sim.walls());
   const ServoParams servo = servo_params(config, p, max_speed, sim.elements().mass[0]);
   const double dt = sim.time_step();

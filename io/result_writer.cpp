@@ -1,5 +1,7 @@
 #include "io/result_writer.h"
 
+#include "core/element_order.h"
+
 #include <chrono>
 #include <ctime>
 
@@ -39,10 +41,20 @@ void ResultWriter::write_provenance(const Provenance& p) {
 }
 
 void ResultWriter::write_topology(const ElementStore& s) {
-  std::vector<std::int64_t> first(s.first.begin(), s.first.end());
+  // In id order (the set-up order): a fiber starts wherever the owning fiber changes.
+  const std::vector<std::uint32_t> order = id_order(s);
+  std::vector<std::int64_t> first;
+  std::vector<double> half_length(s.size()), radius(s.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k == 0 || s.fiber[order[k]] != s.fiber[order[k - 1]])
+      first.push_back(static_cast<std::int64_t>(k));
+    half_length[k] = s.half_length[order[k]];
+    radius[k] = s.radius[order[k]];
+  }
+  first.push_back(static_cast<std::int64_t>(s.size()));
   file_.write_dataset("/fibers/first_element", first, {first.size()});
-  file_.write_dataset("/elements/half_length", s.half_length, {s.size()});
-  file_.write_dataset("/elements/radius", s.radius, {s.size()});
+  file_.write_dataset("/elements/half_length", half_length, {s.size()});
+  file_.write_dataset("/elements/radius", radius, {s.size()});
   file_.flush();
 }
 
@@ -58,17 +70,21 @@ void ResultWriter::append_scalar(const std::string& name, double value) {
 void ResultWriter::append_positions(const ElementStore& s) {
   auto it = series_.find("positions");
   if (it == series_.end())
-    it = series_.emplace("positions", file_.appendable("/timeseries/positions", {s.size(), 3})).first;
+    it = series_.emplace("positions", file_.appendable("/timeseries/positions", {s.size(), 3}))
+             .first;
+  const std::vector<std::uint32_t> order = id_order(s);
   std::vector<double> row(3 * s.size());
-  for (std::size_t i = 0; i < s.size(); ++i)
-    for (int d = 0; d < 3; ++d) row[3 * i + d] = s.position[i][d];
+  for (std::size_t k = 0; k < s.size(); ++k)
+    for (int d = 0; d < 3; ++d)
+      row[3 * k + d] = s.position[order[k]][d];
   it->second.append(row.data());
 }
 
 void ResultWriter::append_row(const std::string& name, const std::vector<double>& row,
                               const h5::Dims& shape) {
   auto it = series_.find(name);
-  if (it == series_.end()) it = series_.emplace(name, file_.appendable("/timeseries/" + name, shape)).first;
+  if (it == series_.end())
+    it = series_.emplace(name, file_.appendable("/timeseries/" + name, shape)).first;
   it->second.append(row.data());
 }
 
@@ -79,17 +95,21 @@ void ResultWriter::write_attribute(const std::string& object, const std::string&
 
 namespace {
 
-void flatten_state(const ElementStore& s, std::vector<double>& x, std::vector<double>& q) {
+// Positions and orientations in the given element order.
+void flatten_state(const ElementStore& s, const std::vector<std::uint32_t>& order,
+                   std::vector<double>& x, std::vector<double>& q) {
   const std::size_t n = s.size();
   x.resize(3 * n);
   q.resize(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) x[3 * i + d] = s.position[i][d];
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    for (int d = 0; d < 3; ++d)
+      x[3 * k + d] = s.position[i][d];
     const Quat& o = s.orientation[i];
-    q[4 * i + 0] = o.w();
-    q[4 * i + 1] = o.x();
-    q[4 * i + 2] = o.y();
-    q[4 * i + 3] = o.z();
+    q[4 * k + 0] = o.w();
+    q[4 * k + 1] = o.x();
+    q[4 * k + 2] = o.y();
+    q[4 * k + 3] = o.z();
   }
 }
 
@@ -98,14 +118,16 @@ void flatten_state(const ElementStore& s, std::vector<double>& x, std::vector<do
 void ResultWriter::write_snapshot(int k, const ElementStore& s, double time, double strain) {
   const std::string g = "/snapshots/" + std::to_string(k);
   std::vector<double> x, q;
-  flatten_state(s, x, q);
+  flatten_state(s, id_order(s), x, q);
   file_.write_dataset(g + "/positions", x, {s.size(), 3});
   file_.write_dataset(g + "/orientations", q, {s.size(), 4});
   file_.write_attribute(g, "time", time);
   file_.write_attribute(g, "strain", strain);
 }
 
-void ResultWriter::flush() { file_.flush(); }
+void ResultWriter::flush() {
+  file_.flush();
+}
 
 void ResultWriter::write_dataset(const std::string& path, const std::vector<double>& data,
                                  const h5::Dims& dims) {
@@ -119,12 +141,13 @@ void ResultWriter::write_int_dataset(const std::string& path, const std::vector<
 
 void ResultWriter::write_final_state(const ElementStore& s) {
   const std::size_t n = s.size();
+  const std::vector<std::uint32_t> order = id_order(s);
   std::vector<double> x, q, v(3 * n), w(3 * n);
-  flatten_state(s, x, q);
-  for (std::size_t i = 0; i < n; ++i)
+  flatten_state(s, order, x, q);
+  for (std::size_t k = 0; k < n; ++k)
     for (int d = 0; d < 3; ++d) {
-      v[3 * i + d] = s.velocity[i][d];
-      w[3 * i + d] = s.angular_velocity[i][d];
+      v[3 * k + d] = s.velocity[order[k]][d];
+      w[3 * k + d] = s.angular_velocity[order[k]][d];
     }
   file_.write_dataset("/final/positions", x, {n, 3});
   file_.write_dataset("/final/orientations", q, {n, 4});

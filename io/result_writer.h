@@ -25,10 +25,12 @@ struct Provenance {
   // Set when the run ends.
   std::uint64_t steps = 0;
   double wall_seconds = 0.0;
-  std::string finished;  ///< ISO 8601, UTC; "" while running
+  std::string finished;            ///< ISO 8601, UTC; "" while running
   std::string status = "running";  ///< running | completed | failed: <reason>
 };
 
+/// Per-element data are written in the order of the stable element ids (id_order: the
+/// set-up order), so a file does not depend on the store's reorderings.
 class ResultWriter {
  public:
   /// Creates (truncates) the file and writes /config and the opening /provenance.
@@ -55,7 +57,8 @@ class ResultWriter {
   /// /final/positions, orientations (w, x, y, z), velocities, angular_velocities.
   void write_final_state(const ElementStore& store);
   /// Writes any extra dataset (e.g. /final/bond_axial_force).
-  void write_dataset(const std::string& path, const std::vector<double>& data, const h5::Dims& dims);
+  void write_dataset(const std::string& path, const std::vector<double>& data,
+                     const h5::Dims& dims);
   void write_int_dataset(const std::string& path, const std::vector<std::int64_t>& data,
                          const h5::Dims& dims);
 

@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "core/reorder.h"
 #include "drivers/simulation.h"
 #include "io/config_parser.h"
 #include "io/h5_file.h"
@@ -21,7 +22,9 @@ namespace {
 // A crossed pile of 100 fibers of 12 elements (1200 elements, more than the threshold at
 // which loops go parallel) in 5 layers whose spacing is slightly below the diameter, so
 // contacts start at once; they fall onto a frictional floor under gravity with loads,
-// spin, global and bond damping. Every force pass runs split between the threads.
+// spin, global and bond damping. Every force pass runs split between the threads. A small
+// skin makes the list rebuild every few tens of steps, so the run drivers' reorderings
+// (every kRunReorderInterval steps, at a rebuild) happen during the run.
 std::string scene_text() {
   std::string s = R"(experiment: scene
 name: threads
@@ -31,6 +34,7 @@ global_damping: 0.5
 material: {bond_damping: 0.2, restitution: 0.6}
 contact: {friction: 0.8, wall_friction: 0.4}
 output: {sample_time: 1.0e-3}
+numerics: {neighbor_skin: 2.0e-6}
 scene:
   walls:
     - {point: [0, 0, 0], normal: [0, 0, 1]}
@@ -82,7 +86,8 @@ void compare_group(const h5::File& a, const h5::File& b, const std::string& grou
 
 }  // namespace
 
-TEST_CASE("result files are bit-identical on 1 and 2 threads", "[drivers][determinism]") {
+TEST_CASE("result files are bit-identical on 1 and 2 threads, with reorderings",
+          "[drivers][determinism]") {
   TempDir tmp;
   const std::string config = tmp.write("threads.yaml", scene_text());
   for (int threads : {1, 2}) {
@@ -103,6 +108,15 @@ TEST_CASE("result files are bit-identical on 1 and 2 threads", "[drivers][determ
   const auto x = one.read_doubles("/timeseries/positions");
   const std::size_t row = 100 * 12 * 3;
   CHECK(std::memcmp(x.data(), x.data() + x.size() - row, row * sizeof(double)) != 0);
+  // The runs were reordered: the same scene, stepped as the driver does, reorders before
+  // its end.
+  Simulation sim(parse_experiment(scene_text(), "threads.yaml"));
+  sim.set_reorder_interval(kRunReorderInterval);
+  const std::uint64_t total = steps_for(0.004, sim.time_step());
+  while (sim.reorders() == 0 && sim.steps_done() < total)
+    sim.step();
+  INFO("steps " << total << ", first reordering at step " << sim.steps_done());
+  CHECK(sim.reorders() >= 1);
 }
 
 namespace {
