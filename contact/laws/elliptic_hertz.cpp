@@ -74,6 +74,10 @@ double elliptic_hertz_factor_direct(double q) {
 }
 
 double elliptic_hertz_factor(double q) {
+  // q <= 1 (isotropic contacts: spheres, caps) gives exactly 1 below (x = 0, t = 0, node 0
+  // is ln 1 = 0, exp(0) = 1); returned before the table's initialisation guard, the
+  // Catmull-Rom sum and the exp.
+  if (!(q > 1.0)) return 1.0;
   static const FactorTable table;  // immutable once built; thread-safe initialisation
   const double x = q > 1.0 ? std::log(q) / kTableStep : 0.0;
   if (x >= kTableLast) return std::exp(table.log_factor[kTableLast]);
