@@ -106,7 +106,12 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     if (!history_.touching[k]) {
       // A new contact: inherit the spring of the same partner's contact on the element
       // across a joint, if that one was active last step and has just ended.
-      for (std::uint32_t m : joint_slots_[k]) {
+      // Candidates in the evaluation frame's order, body a's (the lower id) joints first:
+      // joint_slots_ lists pairs()[k].i's first, a store index, and a reordering can swap
+      // which of the two that is, which would change the spring picked when both qualify.
+      static constexpr int kCandidates[2][4] = {{0, 1, 2, 3}, {2, 3, 0, 1}};
+      for (int c : kCandidates[swapped_[k]]) {
+        const std::uint32_t m = joint_slots_[k][c];
         if (m == kNoSlot || !history_.touching[m] || active_[m]) continue;
         state = history_.state[m];
         break;

@@ -1,7 +1,8 @@
 // Result files do not depend on the spatial reordering of the store: per-element data are
-// written in the order of the stable ids (the set-up order). The same scene is run with and
-// without reorderings and written through ResultWriter; topology and radii must match
-// exactly, positions, polylines and bond forces to round-off early in the run.
+// written in the order of the stable ids (the set-up order), and the physics does not
+// depend on the store order beyond round-off. The same scene is run with and without
+// reorderings and written through ResultWriter; topology and radii must match exactly,
+// positions, polylines and bond forces to round-off.
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
@@ -28,7 +29,7 @@ duration: 0.002
 gravity: [0, 0, -9.81]
 material: {bond_damping: 0.2, restitution: 0.6}
 contact: {friction: 0.8, wall_friction: 0.4}
-numerics: {neighbor_skin: 1.0e-8}
+numerics: {neighbor_skin: 2.0e-6}
 scene:
   walls:
     - {point: [0, 0, 0], normal: [0, 0, 1]}
@@ -36,15 +37,15 @@ scene:
 )";
   const double d = 2.4e-3, length = 0.03, gap = 2.6e-3;
   for (int layer = 0; layer < 3; ++layer) {
-    const double z = 1.2e-3 + layer * 0.995 * d;
+    const double z = 1.25e-3 + layer * 0.97 * d;
     for (int k = 0; k < 10; ++k) {
       const double u = (k % 2 ? 9 - k : k) * gap;
       const bool along_x = layer % 2 == 0;
       s += fmt::format(
           "    - {{start: [{}, {}, {}], end: [{}, {}, {}], diameter: {}, elements: 6,\n"
-          "       velocity: [0.01, 0, 0], angular_velocity: [{}, 0, 0]}}\n",
-          along_x ? 0.0 : u, along_x ? u : 0.0, z, along_x ? length : u, along_x ? u : length, z, d,
-          0.1 * (k % 4));
+          "       velocity: [0.01, 0, -0.02], angular_velocity: [{}, 0.5, 0]}}\n",
+          along_x ? 0.0 : u, along_x ? u : 0.0, z, along_x ? length : u, along_x ? u : length,
+          z + 1e-4 * (k % 3), d, 1.0 * (k % 4));
     }
   }
   return s;
@@ -63,9 +64,9 @@ Written run(const std::string& dir, std::uint64_t reorder_interval) {
   const std::string path = dir + "/out.h5";
   {
     ResultWriter out(path, config.yaml, Provenance{});
-    for (int k = 0; k < 200; ++k) {
+    for (int k = 0; k < 300; ++k) {
       sim.step();
-      if (k % 50 == 49) out.append_positions(sim.elements());
+      if (k % 100 == 99) out.append_positions(sim.elements());
     }
     out.write_final_state(sim.elements());
     // Written at the end, from the store as the reorderings left it.
@@ -113,11 +114,12 @@ TEST_CASE("a run with reorderings writes per-element data in id order", "[driver
   REQUIRE(reordered.final_positions.size() == plain.final_positions.size());
   REQUIRE(reordered.polyline.size() == plain.polyline.size());
   REQUIRE(reordered.bonds.size() == plain.bonds.size());
-  // Early in the run (44 steps, two reorderings) the two runs agree to round-off: the
-  // reordered one sums contact forces in another slot order (measured: bit-identical up to
-  // step 44 here; later the violent start of this overlapping pile amplifies the round-off
-  // about five-fold per step). 1e-12 m is far above that and far below what a permuted
-  // element would show (>= 1e-3 m: the fiber spacing).
+  // Positions are O(0.03 m); the reordered run sums contact forces in another slot order,
+  // so it differs by round-off (~1e-18 m per step), amplified by the violent start of this
+  // overlapping pile but not to 1e-12 m in 300 steps: 1e-12 m fails for a permuted element
+  // (off by >= 1e-3 m, the fiber spacing) and for any order-dependent decision, like the
+  // joint hand-off picking another candidate's spring (which gave 2e-6 m after 44 steps
+  // before it was fixed).
   const double dx = largest_difference(reordered.positions, plain.positions);
   const double dfinal = largest_difference(reordered.final_positions, plain.final_positions);
   const double dpoly = largest_difference(reordered.polyline, plain.polyline);
