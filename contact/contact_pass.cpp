@@ -8,6 +8,7 @@ namespace fiberdem {
 void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   history_.remap(list, s);
   joint_slots_ = joint_neighbor_slots(s, list);
+  joints_.on_rebuild(s, list, joint_slots_);
   const std::size_t n = list.pairs().size();
   geometry_.resize(n);
   swapped_.resize(n);
@@ -66,8 +67,8 @@ void ContactPass::gather(ElementStore& s, const NeighborList& list) {
     std::uint32_t count = 0;
     for (std::size_t k = list.slot_begin(e); k < list.slot_begin(e + 1); ++k) {
       const std::uint32_t slot = list.slots()[k];
-      if (!active_[slot]) continue;
-      ++count;
+      if (!geometry_[slot].touching) continue;
+      count += active_[slot];
       if (pairs[slot].i == static_cast<std::uint32_t>(e)) {
         f += force_first_[slot];
         t += torque_first_[slot];

@@ -1,9 +1,15 @@
 // The element-element contact pass, written once for any contact model:
 //   1. geometry of every listed pair (parallel over slots, each writes its own slot);
-//   2. which touching pairs count (joint duplicates dropped, contact/joint_handoff.h);
-//   3. the law on every counted pair, with its history (or the spring handed on from the
-//      neighbouring element's contact), writing force, torques and the new state to its slot;
-//   4. every element sums its slots in ascending order (the neighbor list's CSR).
+//   2. the law on every touching pair, with its history, writing force, torques and the new
+//      state to its slot;
+//   3. the joint terms (contact/joint_contacts.h): a partner near a joint of a fiber
+//      touches both bonded elements, and the inclusion-exclusion with the joint sphere
+//      makes the sum one continuous, conservative contact (no pair is ever dropped);
+//   4. every element sums its slots in ascending order (the neighbor list's CSR), then its
+//      joint terms (their own CSR).
+// Which touching pairs are *reported* as contacts (coordination, normals, the contact
+// normal forces of the result file) is decided apart, by the joint rule of
+// contact/joint_neighbors.h, so that a contact at a joint is counted once.
 // Every step is a plain loop over flat arrays with a static schedule and no atomics, so the
 // result is bit-identical on any number of threads. Pairs are evaluated with body i = the
 // element of lower stable id, the frame the history is stored in.
@@ -15,7 +21,8 @@
 #include "contact/capsule_shape.h"
 #include "contact/contact_geometry.h"
 #include "contact/geometry/segment_segment.h"
-#include "contact/joint_handoff.h"
+#include "contact/joint_contacts.h"
+#include "contact/joint_neighbors.h"
 #include "contact/pair_history.h"
 #include "contact/relative_motion.h"
 #include "core/element_store.h"
@@ -27,25 +34,28 @@ namespace fiberdem {
 class ContactPass {
  public:
   /// After every neighbor-list build: carries the history to the new slots and rebuilds
-  /// the joint table. Also call it once before the first compute().
+  /// the joint table and terms. Also call it once before the first compute().
   void on_rebuild(const ElementStore& store, const NeighborList& list);
 
   /// Evaluates all contacts and adds their forces and torques to store.force/torque.
   template <class Model>
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
-  /// Per slot, after compute(): counted contact, normal force (N), force on pairs()[k].i,
-  /// geometry. Only slots with active()[k] hold this step's values (the others are left
-  /// as they were: writing them would cost as much as a contact's law).
+  /// Per slot, after compute(): reported contact (touching and not a joint duplicate), and
+  /// for every touching slot its own normal force (N), force on pairs()[k].i and geometry
+  /// (the slots that are apart are left as they were: writing them would cost as much as
+  /// a contact's law). The force on an element also has the joint terms (joints()).
   const std::vector<std::uint8_t>& active() const { return active_; }
   const std::vector<double>& normal_force() const { return normal_force_; }
   const std::vector<Vec3>& force_on_first() const { return force_first_; }
   const std::vector<ContactGeometry>& geometry() const { return geometry_; }
-  /// Counted contacts of each element (coordination), after compute().
+  /// Reported contacts of each element (coordination), after compute().
   const std::vector<std::uint32_t>& contacts_per_element() const { return contacts_per_element_; }
-  /// After compute(): the state of every active slot (history().state of a slot with
+  /// After compute(): the state of every touching slot (history().state of a slot with
   /// touching = 0 is stale and is never read).
   const PairHistory& history() const { return history_; }
+  /// The joint terms of this step.
+  const JointContacts& joints() const { return joints_; }
   std::size_t active_count() const;
 
  private:
@@ -53,6 +63,7 @@ class ContactPass {
   void gather(ElementStore& store, const NeighborList& list);
 
   PairHistory history_;
+  JointContacts joints_;
   std::vector<std::array<std::uint32_t, 4>> joint_slots_;
   std::vector<ContactGeometry> geometry_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
@@ -62,10 +73,6 @@ class ContactPass {
   std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
 };
-
-inline Capsule element_capsule(const ElementStore& s, std::size_t e) {
-  return make_capsule(s.position[e], s.orientation[e], s.half_length[e], s.radius[e]);
-}
 
 template <class Model>
 void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model& model,
@@ -89,40 +96,28 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     }
     // Otherwise the closest axis points decide before any more of the geometry is computed
     // or written (a third to a half of the listed pairs are apart).
-    const Capsule ca{s.position[a], axis_[a], s.half_length[a], s.radius[a]};
-    const Capsule cb{s.position[b], axis_[b], s.half_length[b], s.radius[b]};
+    const Capsule ca = contact_capsule(s, axis_[a], a), cb = contact_capsule(s, axis_[b], b);
     if (!touching_geometry(ca, cb, geometry_[k])) geometry_[k].touching = false;
   }
   find_active(s, list);
-  // The law on the counted pairs. The history is updated in place: slot k reads and writes
-  // only its own state, and the joint hand-off reads the state of slots that are not
-  // counted this step (so not written), which keeps the loop free of races.
+  // The law on the touching pairs. The history is updated in place: slot k reads and
+  // writes only its own state.
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    if (!active_[k]) continue;
+    const ContactGeometry& g = geometry_[k];
+    if (!g.touching) {
+      history_.touching[k] = 0;
+      continue;
+    }
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-    PairState state = history_.touching[k] ? history_.state[k] : PairState{};
-    if (!history_.touching[k]) {
-      // A new contact: inherit the spring of the same partner's contact on the element
-      // across a joint, if that one was active last step and has just ended.
-      // Candidates in the evaluation frame's order, body a's (the lower id) joints first:
-      // joint_slots_ lists pairs()[k].i's first, a store index, and a reordering can swap
-      // which of the two that is, which would change the spring picked when both qualify.
-      static constexpr int kCandidates[2][4] = {{0, 1, 2, 3}, {2, 3, 0, 1}};
-      for (int c : kCandidates[swapped_[k]]) {
-        const std::uint32_t m = joint_slots_[k][c];
-        if (m == kNoSlot || !history_.touching[m] || active_[m]) continue;
-        state = history_.state[m];
-        break;
-      }
-    }
-    const ContactGeometry& g = geometry_[k];
+    const PairState state = history_.touching[k] ? history_.state[k] : PairState{};
     const RelativeMotion motion = relative_motion(g, s.velocity[a], s.angular_velocity[a],
                                                   s.velocity[b], s.angular_velocity[b]);
     const double mass_eff = s.mass[a] * s.mass[b] / (s.mass[a] + s.mass[b]);
     const auto r = model.force(g, motion, state, mass_eff, dt);
     history_.state[k] = r.state;
+    history_.touching[k] = 1;
     normal_force_[k] = r.normal_force;
     if (swapped_[k]) {
       force_first_[k] = -r.force_on_i;
@@ -134,8 +129,8 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
       torque_second_[k] = r.torque_on_j;
     }
   }
-  history_.touching = active_;
   gather(s, list);
+  joints_.compute(s, axis_, model, dt);
 }
 
 }  // namespace fiberdem

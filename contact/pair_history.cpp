@@ -19,8 +19,9 @@ void PairHistory::remap(const NeighborList& list, const ElementStore& s) {
   touching.assign(pairs.size(), 0);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     keys_[k] = pair_key(s, pairs[k].i, pairs[k].j);
-    const auto it = std::lower_bound(saved_.begin(), saved_.end(), keys_[k],
-                                     [](const auto& e, const PairKey& key) { return e.first < key; });
+    const auto it =
+        std::lower_bound(saved_.begin(), saved_.end(), keys_[k],
+                         [](const auto& e, const PairKey& key) { return e.first < key; });
     if (it != saved_.end() && it->first == keys_[k]) {
       state[k] = it->second;
       touching[k] = 1;
@@ -29,7 +30,8 @@ void PairHistory::remap(const NeighborList& list, const ElementStore& s) {
 }
 
 std::size_t PairHistory::touching_count() const {
-  return static_cast<std::size_t>(std::accumulate(touching.begin(), touching.end(), std::size_t{0}));
+  return static_cast<std::size_t>(
+      std::accumulate(touching.begin(), touching.end(), std::size_t{0}));
 }
 
 }  // namespace fiberdem

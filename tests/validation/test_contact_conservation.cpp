@@ -229,35 +229,38 @@ JointImpact impact_on_fiber(double x0) {
 
 TEST_CASE("energy: elastic impacts on a fiber away from its joints conserve energy",
           "[validation][contact][conservation][energy]") {
-  // x0 from 0.2 d to 1.9 d from the joint on either side (the rod's contact stays inside
-  // one element). Tolerance: the impact term 0.44/n^2 (n ~ 160 steps: 1.7e-5) and the
-  // vibration term, 2.5e-3 of the bending energy the impact leaves in the fiber (a few
-  // per cent of E): 1e-4.
+  // x0 from 0.3 d to 1.9 d from the joint on either side (the rod's contact stays inside
+  // one element; at 0.2 d it reaches the joint sphere, whose term is tested below). Tolerance: the
+  // impact term 0.44/n^2 (n ~ 160 steps: 1.7e-5) and the vibration term, 2.5e-3 of the bending
+  // energy the impact leaves in the fiber (a few per cent of E): 1e-4.
   SingleThread one_thread;
   double worst = 0.0;
-  for (const double x0 : {-1.9, -1.2, -0.6, -0.3, -0.2, 0.2, 0.3, 0.6, 1.2, 1.9}) {
+  for (const double x0 : {-1.9, -1.2, -0.6, -0.3, 0.3, 0.6, 1.2, 1.9}) {
     const JointImpact r = impact_on_fiber(x0 * kDiameter);
     INFO("x0 = " << x0 << " d: dE/E = " << r.energy_change << " over " << r.contact_steps
                  << " steps");
     CHECK(std::abs(r.energy_change) < 1e-4);
     worst = std::max(worst, std::abs(r.energy_change));
   }
-  report("energy, elastic rod on a fiber, |x0| >= 0.2 d from the joint: max |dE/E|", worst);
+  report("energy, elastic rod on a fiber, |x0| >= 0.3 d from the joint: max |dE/E|", worst);
 }
 
-// Known limitation (docs/validation.md, "Known defects"): where a partner touches both
-// elements at a joint, the contact pass counts one of the two contacts or both
-// (contact/joint_handoff.h), and which changes during the impact once the bond deforms
-// (its joint ends part by ~F/k_t, micrometres, as much as the overlap); the force jumps
-// and energy is not conserved. Measured: |dE/E| up to 1.05e-2 (x0 = +-0.1 d). Three other
-// rules were tried and measured worse (docs). This test bounds the defect at 2e-2 (twice
-// the measured worst) so that a regression shows; the bound of the joint-free impacts
-// above (1e-4) is the target of a fix.
+// Near a joint the rod touches both elements and the joint sphere, and the force is their
+// inclusion-exclusion (contact/joint_contacts.h): no contact is switched, every term is
+// continuous. What is left is the known limitation of each term near an element end
+// (docs/validation.md, "Known defects" 3): the Hertz radius depends on where the contact
+// point sits on the cap seam (the cap weight), and it moves as the joint bends under the
+// impact, so loading and unloading differ. At 0.2 d the rod (45 degrees, one diameter
+// above the axis) reaches the joint sphere; from 0.3 d on it does not (test above).
+// Measured |dE/E| up to 8.9e-3 (x0 = 0 and
+// +-0.1 d; with the duplicate rule of session 3, 1.05e-2, from a force that switched).
+// The bound, 2e-2, is about twice the measured worst so that a regression shows; the bound
+// of the joint-free impacts above (1e-4) is the target of a conservative cap law.
 TEST_CASE("energy: elastic impacts across a joint change the energy by at most 2 per cent",
           "[validation][contact][conservation][energy][joint]") {
   SingleThread one_thread;
   double worst = 0.0;
-  for (const double x0 : {-0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15}) {
+  for (const double x0 : {-0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2}) {
     const JointImpact r = impact_on_fiber(x0 * kDiameter);
     report("energy, elastic rod across a joint, x0 = " + label(x0) + " d: dE/E", r.energy_change);
     INFO("x0 = " << x0 << " d: dE/E = " << r.energy_change << " over " << r.contact_steps
@@ -265,7 +268,7 @@ TEST_CASE("energy: elastic impacts across a joint change the energy by at most 2
     CHECK(std::abs(r.energy_change) < 2e-2);
     worst = std::max(worst, std::abs(r.energy_change));
   }
-  report("energy, elastic rod across a joint, |x0| <= 0.15 d: max |dE/E|", worst);
+  report("energy, elastic rod across a joint, |x0| <= 0.2 d: max |dE/E|", worst);
 }
 
 TEST_CASE("energy: wall impacts in a closed box of elastic rods conserve energy",

@@ -1,6 +1,6 @@
-// Contact history across the joints of a fiber, through a scene: a sphere pressed onto a
-// long straight fiber by a constant force rolls along it, pushed by a small constant force,
-// and crosses three joints.
+// Contacts across the joints of a fiber, through a scene: a sphere pressed onto a long
+// straight fiber by a constant force rolls along it, pushed by a small constant force, and
+// crosses three joints.
 //
 // Set-up: a fiber of 6 elements (d = 1 mm, L_c = 2.4 d) along x, all elements fixed; a
 // sphere of the same diameter on top, pressed by F_p = 1 mN, pushed along x by F_x = 2 uN,
@@ -9,14 +9,16 @@
 // element 1, and in 45 ms rolls to 10.2 mm, over the joints 1|2, 2|3 and 3|4.
 //
 // Rolling without slip (the sticking regime): m a = F_x - f and I alpha = f r give the
-// static friction f = F_x I/(I + m r^2) = (2/7) F_x = 0.57 uN, which the Mindlin spring must
-// hold all the way (deep in sticking: mu F_p = 500 uN). What the joints must not do:
-//  - reset the spring where the contact passes from element k to k+1: the spring of the new
-//    contact must be the old one plus one step's increment, not zero;
-//  - count the contact twice: exactly one counted contact on the sphere, and the normal
-//    force the pressing force (not twice it).
+// static friction f = F_x I/(I + m r^2) = (2/7) F_x = 0.57 uN, which the Mindlin springs must
+// hold all the way (deep in sticking: mu F_p = 500 uN). Near a joint the sphere touches both
+// elements and the joint sphere (contact/joint_contacts.h: C(e) + C(e+1) - C(J), each with
+// its own spring). What the joints must not do:
+//  - switch or reset a force where the contact passes from element k to k+1: the net contact
+//    force on the sphere must change there by no more than it does at any other step;
+//  - count the contact twice: the net normal force is the pressing force (not twice it),
+//    and exactly one contact is *reported* (contact/joint_neighbors.h) every step.
 // Neighbor-list rebuilds renumber the pair slots without a change of element; those are
-// told apart by the element of the counted pair.
+// told apart by the element of the reported pair.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -36,17 +38,15 @@ constexpr double kRadius = 0.5 * kDiameter;
 constexpr double kElementAxis = 2.4 * kDiameter;
 
 struct StepRecord {
-  int counted = 0;             ///< counted contacts on the sphere
-  std::size_t element = 0;     ///< fiber element of the counted contact
-  double normal = 0.0;         ///< sum of counted normal forces, N
-  Vec3 force = Vec3::Zero();   ///< contact force on the sphere, N
-  Vec3 spring = Vec3::Zero();  ///< spring of the counted contact after the step, m
-  double x = 0.0, y = 0.0;     ///< sphere centre, m
+  int counted = 0;            ///< reported contacts on the sphere
+  std::size_t element = 0;    ///< fiber element of the reported contact
+  Vec3 force = Vec3::Zero();  ///< net contact force on the sphere, N
+  double x = 0.0, y = 0.0;    ///< sphere centre, m
 };
 
 }  // namespace
 
-TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact and its spring",
+TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact and no jump",
           "[validation][contact][joint]") {
   SingleThread one_thread;
   SceneMaterial m;
@@ -81,12 +81,8 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
     r.x = s.position[sphere].x();
     r.y = s.position[sphere].y();
     const auto& pairs = sim.neighbors().pairs();
-    for (std::size_t q = 0; q < pairs.size(); ++q) {
-      if (!sim.contacts().active()[q]) continue;
-      r.normal += sim.contacts().normal_force()[q];
-      r.element = pairs[q].i == sphere ? pairs[q].j : pairs[q].i;
-      r.spring = sim.contacts().history().state[q].spring_vector();
-    }
+    for (std::size_t q = 0; q < pairs.size(); ++q)
+      if (sim.contacts().active()[q]) r.element = pairs[q].i == sphere ? pairs[q].j : pairs[q].i;
     steps.push_back(r);
   }
 
@@ -95,65 +91,67 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
   // at 15 ms).
   const std::size_t settled = steps_for(0.005, sim.time_step());
   int crossings = 0;
-  double worst_normal = 0.0, worst_spring_ratio = 0.0, max_tangential = 0.0;
-  double worst_force_step = 0.0;
+  double worst_normal = 0.0, max_tangential = 0.0, worst_force_step = 0.0, worst_ratio = 0.0;
   for (std::size_t k = settled; k < steps.size(); ++k) {
     const StepRecord& r = steps[k];
     INFO("step " << k << " at x = " << r.x);
-    // Exactly one counted contact, every step.
+    // Exactly one reported contact, every step.
     REQUIRE(r.counted == 1);
-    // The normal force is the pressing force. The joint changes the contact's geometry
-    // (the element-wise cap weight and chord near the element ends; a step of ~2.6 % of
-    // F_p where the contact passes to the next element), so the sphere bobs: 5 % covers
-    // that; a double count would give 2.
-    worst_normal = std::max(worst_normal, std::abs(r.normal / press - 1.0));
-    CHECK(std::abs(r.normal / press - 1.0) < 0.05);
+    // The net normal force is the pressing force. The joint changes the contact's geometry
+    // (the element-wise cap weight and chord near the element ends, which the joint
+    // sphere's term does not cancel exactly), so the sphere bobs: measured up to 0.76 %;
+    // 2 % covers that; a double count would give 2, a dropped contact 0.
+    const double normal = r.force.z();
+    worst_normal = std::max(worst_normal, std::abs(normal / press - 1.0));
+    CHECK(std::abs(normal / press - 1.0) < 0.02);
     // Sticking throughout, and the sphere stays on the top line of the fiber (the scene
     // is exactly symmetric in y).
     const double tangential = std::abs(r.force.x());
     max_tangential = std::max(max_tangential, tangential);
-    CHECK(tangential < c.friction * r.normal);
+    CHECK(tangential < c.friction * normal);
     CHECK(r.y == 0.0);
-    worst_force_step = std::max(worst_force_step, (r.force - steps[k - 1].force).norm() / press);
+    const double step = (r.force - steps[k - 1].force).norm();
+    worst_force_step = std::max(worst_force_step, step / press);
     if (r.element != steps[k - 1].element) {
       ++crossings;
-      // Hand-off: the new contact starts from the old spring. The change at this step must
-      // look like any step's increment v_t dt: no more than three times the largest of the
-      // 10 steps before. A reset would remove the whole spring, 50 times that here.
-      double increment = 0.0;
-      for (std::size_t j = k - 10; j < k; ++j)
-        increment = std::max(increment, (steps[j].spring - steps[j - 1].spring).norm());
-      const double jump = (r.spring - steps[k - 1].spring).norm();
-      const double ratio = jump / increment;
-      worst_spring_ratio = std::max(worst_spring_ratio, ratio);
+      // No jump where the reported contact passes to the next element: the change of the
+      // net force at this step must look like the steps around it, no more than three
+      // times the largest of the 10 steps before and after (a spring reset would remove
+      // the whole friction force, a double count or a dropped contact the whole F_p:
+      // orders of magnitude more).
+      double before = 0.0;
+      for (std::size_t j = k - 10; j <= std::min(k + 10, steps.size() - 1); ++j)
+        if (j != k) before = std::max(before, (steps[j].force - steps[j - 1].force).norm());
+      const double ratio = step / before;
+      worst_ratio = std::max(worst_ratio, ratio);
       report("joint crossing " + std::to_string(crossings) + " at x = " + label(r.x * 1e3) +
-                 " mm: |spring before| (m)",
-             steps[k - 1].spring.norm());
-      report("joint crossing " + std::to_string(crossings) +
-                 ": spring change / largest of the 10 steps before",
+                 " mm: force change / largest of the 20 steps around",
              ratio);
-      report("joint crossing " + std::to_string(crossings) + ": normal force step / F_p",
-             (r.normal - steps[k - 1].normal) / press);
       CHECK(r.element == steps[k - 1].element + 1);
-      CHECK(r.spring.norm() > 0.5 * steps[k - 1].spring.norm());
       CHECK(ratio < 3.0);
     }
   }
-  report("rolling sphere: max |sum f_n / F_p - 1|", worst_normal);
+  report("rolling sphere: max |F_n / F_p - 1|", worst_normal);
   report("rolling sphere: max |F_t| / (2/7 F_x)", max_tangential / f_static);
   report("rolling sphere: max |F_t| / (mu F_p)", max_tangential / (c.friction * press));
   report("rolling sphere: largest step of the contact force / F_p", worst_force_step);
+  // The net force is continuous everywhere: its largest change in one step, measured
+  // 5.1e-3 F_p (the force varies fastest near a joint, where the geometry does), is bounded
+  // at 1e-2 F_p; a contact switched on or off in one step would change it by about F_p.
+  CHECK(worst_force_step < 1e-2);
   CHECK(crossings == 3);
 }
 
 // Known limitation (docs/validation.md, "Known defects"): near a joint of a straight fiber
-// the counted contact is that of one element, whose contact chord is cut by its end as if
-// the fiber ended there, so the contact point shifts along the axis by micrometres. Under
-// F_p = 1 mN that lever gives a rolling torque F_p dx that the spring must balance: the
-// friction swings from f to about -13 f and +24 f over +-0.1 mm around each joint. For the
-// union of the capsules (a straight cylinder) F_t = f throughout. What this test holds is
-// that the spurious friction stays a small part of the friction available, so the sphere
-// keeps sticking: measured max |F_t| = 2.75 % of mu F_p; bound 5 %.
+// each element's contact chord is cut by its end as if the fiber ended there, and the joint
+// sphere's term of the inclusion-exclusion (contact/joint_contacts.h) cancels the force of
+// the far element's contact but not exactly its contact point, so the net contact point
+// shifts along the axis by micrometres. Under F_p = 1 mN that lever gives a rolling torque
+// F_p dx that the springs must balance: the friction swings to about 20 times the static
+// f around each joint. For the union of the capsules (a straight cylinder) F_t = f
+// throughout. What this test holds is that the spurious friction stays a small part of the
+// friction available, so the sphere keeps sticking: measured max |F_t| = 2.4 % of mu F_p
+// (2.75 % with the duplicate rule of session 3); bound 5 %.
 TEST_CASE("the friction on a sphere rolling over a joint stays far below the Coulomb limit",
           "[validation][contact][joint]") {
   SingleThread one_thread;
@@ -187,7 +185,7 @@ TEST_CASE("the friction on a sphere rolling over a joint stays far below the Cou
   }
   report("rolling sphere over a joint: max |F_t/(2/7 F_x) - 1|", worst);
   report("rolling sphere over a joint: max |F_t| / (mu F_p)", largest / (c.friction * press));
-  // Twice the measured 2.75 %: the contact-point shift of the limitation above would
+  // About twice the measured 2.4 %: the contact-point shift of the limitation above would
   // have to double to fail it.
   CHECK(largest < 0.05 * c.friction * press);
 }

@@ -1,20 +1,18 @@
-// Known defect: a settled packing of multi-element fibers does not come to rest (issue 5,
-// docs/triaxial.md "The unbalanced-force ratio floor", docs/validation.md known defect 1).
+// A settled packing of multi-element fibers comes to rest once nothing drives it.
 //
 // 30 rubber fibers of aspect ratio 10 (4 elements each, the smoke configuration's material,
 // friction 1.4) are prepared as the triaxial driver does: five servo walls at 10 kPa and
 // global damping 20 1/s for 0.3 s, by which the servo has settled. Then all six walls are
-// frozen and the packing is held for 0.1 s with the same damping. A packing with only
-// passive forces must come to rest: nothing is driven once the walls stop.
+// frozen and the packing is held for 0.1 s with the same damping. With only passive forces
+// the kinetic energy must fall at least as fast as the global damping alone makes it,
+// exp(-2 gamma t), and the unbalanced-force ratio must fall towards zero.
 //
-// It does not: the joint duplicate rule (contact/contact_pass.cpp) switches between the two
-// descriptions of a contact at a deformed joint, whose overlaps differ by the bond's joint
-// gap (up to 0.1 r under these loads). In this packing one contact near two joints is
-// switched on at an overlap of 1.3e-4 m (0.6 N in one step) every 84 steps and pumps
-// 2e-2 W into the packing, a limit cycle that the global damping (1.5e-4 W) and the bond
-// damping (1.1e-2 W) only balance: the unbalanced-force ratio stays near 0.02 and the
-// kinetic energy at 2-8e-6 J. This test bounds the defect (a regression makes it worse)
-// and names the target of a fix in its comments.
+// This failed until session 4 (docs/validation.md, "Known defects" 1): the joint duplicate
+// rule then switched between the two descriptions of a contact at a deformed joint, whose
+// overlaps differ by the bond's joint gap (up to 0.1 r under these loads); one contact
+// switched on at an overlap of 1.3e-4 m every 84 steps pumped 2e-2 W into the packing, a
+// limit cycle that held the ratio near 0.02 and the kinetic energy at 2-8e-6 J. The
+// inclusion-exclusion of contact/joint_contacts.h switches nothing.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -29,9 +27,8 @@
 using namespace fiberdem;
 using namespace fiberdem::validation;
 
-TEST_CASE(
-    "known defect: a settled packing of multi-element fibers keeps moving with the walls frozen",
-    "[validation][contact][joint][rest]") {
+TEST_CASE("a settled packing of multi-element fibers comes to rest with the walls frozen",
+          "[validation][contact][joint][rest]") {
   SingleThread one_thread;
   const std::string text = R"(
 name: rest
@@ -92,13 +89,13 @@ triaxial: {confining_pressure: 1.0e4, initial_solid_fraction: 0.1, compression_s
   report("rest: mean ufr over the second half of the hold", ufr_mean);
   report("rest: mean KE / (KE at the freeze * exp(-2 gamma t))",
          ke_mean / (ke0 * std::exp(-2.0 * gamma * hold)));
-  // Regression bound: the floor measured in every packing tried is 0.015-0.083 (this one:
-  // see docs/validation.md); twice the worst is 0.17. The target of a fix is a ratio that
-  // falls without bound (< 1e-3; with the continuous joint sharing tried on this branch it
-  // reached 1e-8) and a kinetic energy falling at least as exp(-2 gamma t), which the
-  // global damping alone gives.
-  CHECK(ufr_mean < 0.17);
-  // The kinetic energy stays at the level of the limit cycle (measured 2-8e-6 J); 1e-4 J,
-  // over ten times that, would mean a stronger source.
-  CHECK(ke_mean < 1e-4);
+  // Measured (seed 1): mean ratio 7.8e-7 over the second half of the hold, kinetic energy
+  // 1.3e-13 J, 1.2e-3 of exp(-2 gamma t) times its value at the freeze (the bond damping
+  // and the contacts' damping add to the global one). The limit cycle of the old rule held
+  // the ratio at 0.015-0.083 in every packing tried. Bounds: a ratio of 1e-3 (the
+  // preparation's own criteria ask for 0.05; three orders of magnitude above the measured,
+  // and an order below the old floor) and the damping envelope itself: a kinetic energy
+  // that does not fall at least as fast as the global damping makes it has a source.
+  CHECK(ufr_mean < 1e-3);
+  CHECK(ke_mean < ke0 * std::exp(-2.0 * gamma * hold));
 }

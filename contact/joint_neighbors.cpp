@@ -1,12 +1,9 @@
-#include "contact/joint_handoff.h"
+#include "contact/joint_neighbors.h"
 #include "core/parallel.h"
 
 namespace fiberdem {
 
-namespace {
-
-// Slot of the pair {a, b} in the list, or kNoSlot (a's slot list is short and ascending).
-std::uint32_t find_slot(const NeighborList& list, std::size_t a, std::size_t b) {
+std::uint32_t pair_slot(const NeighborList& list, std::size_t a, std::size_t b) {
   for (std::size_t k = list.slot_begin(a); k < list.slot_begin(a + 1); ++k) {
     const std::uint32_t slot = list.slots()[k];
     const ElementPair& p = list.pairs()[slot];
@@ -14,8 +11,6 @@ std::uint32_t find_slot(const NeighborList& list, std::size_t a, std::size_t b) 
   }
   return kNoSlot;
 }
-
-}  // namespace
 
 std::vector<std::array<std::uint32_t, 4>> joint_neighbor_slots(const ElementStore& s,
                                                                const NeighborList& list) {
@@ -29,7 +24,7 @@ std::vector<std::array<std::uint32_t, 4>> joint_neighbor_slots(const ElementStor
       const std::size_t f = dir > 0 ? e + 1 : e - 1;
       if ((dir < 0 && e == 0) || f >= s.size() || s.fiber[f] != s.fiber[e] || f == partner)
         return kNoSlot;
-      return find_slot(list, f, partner);
+      return pair_slot(list, f, partner);
     };
     table[k] = {shifted(i, -1, j), shifted(i, +1, j), shifted(j, -1, i), shifted(j, +1, i)};
   }

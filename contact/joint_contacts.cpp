@@ -1,0 +1,135 @@
+#include "contact/joint_contacts.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "contact/joint_neighbors.h"
+
+namespace fiberdem {
+
+PairKey JointContacts::key(const ElementStore& s, const JointTerm& t) const {
+  // Joint spheres are named by -1 - (stable id of their lower element), so that no key of
+  // a joint term equals another's or a pair's.
+  const std::int64_t i = -1 - s.id[t.joint_i];
+  const std::int64_t j = t.both_joints ? -1 - s.id[t.j] : s.id[t.j];
+  return PairKey{i, j};
+}
+
+void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
+                               const std::vector<std::array<std::uint32_t, 4>>& joint_slots) {
+  saved_.clear();
+  for (std::size_t k = 0; k < terms_.size(); ++k)
+    if (touching_[k]) saved_.emplace_back(keys_[k], state_[k]);
+  std::sort(saved_.begin(), saved_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  // Terms in slot order (a deterministic function of the list). Slot table entries:
+  // {i lower, i upper, j lower, j upper}.
+  terms_.clear();
+  const auto& pairs = list.pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+    const bool joint_i = joint_slots[k][1] != kNoSlot, joint_j = joint_slots[k][3] != kNoSlot;
+    if (joint_i) terms_.push_back({i, j, false});
+    if (joint_j) terms_.push_back({j, i, false});
+    if (joint_i && joint_j && pair_slot(list, i + 1, j + 1) != kNoSlot) {
+      // Body i of the evaluation: the joint of the lower stable id (a frame that does
+      // not depend on the store's order, as for pairs).
+      if (s.id[i] < s.id[j])
+        terms_.push_back({i, j, true});
+      else
+        terms_.push_back({j, i, true});
+    }
+  }
+
+  const std::size_t n = terms_.size();
+  keys_.resize(n);
+  state_.assign(n, PairState{});
+  touching_.assign(n, 0);
+  force_i_.assign(n, Vec3::Zero());
+  torque_i_.assign(n, Vec3::Zero());
+  torque_j_.assign(n, Vec3::Zero());
+  for (std::size_t k = 0; k < n; ++k) {
+    keys_[k] = key(s, terms_[k]);
+    const auto it =
+        std::lower_bound(saved_.begin(), saved_.end(), keys_[k],
+                         [](const auto& e, const PairKey& key) { return e.first < key; });
+    if (it != saved_.end() && it->first == keys_[k]) {
+      state_[k] = it->second;
+      touching_[k] = 1;
+    }
+  }
+
+  // Per element, the terms acting on it (counting sort: ascending term within an element).
+  entry_offsets_.assign(s.size() + 1, 0);
+  auto for_each_entry = [&](auto&& visit) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const JointTerm& t = terms_[k];
+      visit(t.joint_i, k, joint_lower_i);
+      visit(t.joint_i + 1, k, joint_upper_i);
+      if (t.both_joints) {
+        visit(t.j, k, joint_lower_j);
+        visit(t.j + 1, k, joint_upper_j);
+      } else {
+        visit(t.j, k, element_j);
+      }
+    }
+  };
+  for_each_entry([&](std::size_t e, std::size_t, Role) { ++entry_offsets_[e + 1]; });
+  std::partial_sum(entry_offsets_.begin(), entry_offsets_.end(), entry_offsets_.begin());
+  entry_term_.resize(entry_offsets_.back());
+  entry_role_.resize(entry_offsets_.back());
+  std::vector<std::uint32_t> fill(entry_offsets_.begin(), entry_offsets_.end() - 1);
+  for_each_entry([&](std::size_t e, std::size_t k, Role role) {
+    entry_term_[fill[e]] = static_cast<std::uint32_t>(k);
+    entry_role_[fill[e]] = role;
+    ++fill[e];
+  });
+}
+
+void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
+  for (std::ptrdiff_t e = 0; e < n; ++e) {
+    if (entry_offsets_[e] == entry_offsets_[e + 1]) continue;
+    // The joint end of e, from its centre: +h a if e is the joint's lower element.
+    const Vec3 end_lever = s.half_length[e] * axis[e];
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::uint32_t q = entry_offsets_[e]; q < entry_offsets_[e + 1]; ++q) {
+      const std::uint32_t k = entry_term_[q];
+      if (!touching_[k]) continue;
+      switch (entry_role_[q]) {
+        case element_j:
+          f -= force_i_[k];
+          t += torque_j_[k];
+          break;
+        case joint_lower_i:
+        case joint_upper_i: {
+          // Half the force at the joint end, half the moment about the joint centre.
+          const Vec3 half = 0.5 * force_i_[k];
+          const Vec3 lever = entry_role_[q] == joint_lower_i ? end_lever : Vec3(-end_lever);
+          f += half;
+          t += lever.cross(half) + 0.5 * torque_i_[k];
+          break;
+        }
+        case joint_lower_j:
+        case joint_upper_j: {
+          const Vec3 half = -0.5 * force_i_[k];
+          const Vec3 lever = entry_role_[q] == joint_lower_j ? end_lever : Vec3(-end_lever);
+          f += half;
+          t += lever.cross(half) + 0.5 * torque_j_[k];
+          break;
+        }
+      }
+    }
+    s.force[e] += f;
+    s.torque[e] += t;
+  }
+}
+
+std::size_t JointContacts::touching_count() const {
+  return static_cast<std::size_t>(
+      std::accumulate(touching_.begin(), touching_.end(), std::size_t{0}));
+}
+
+}  // namespace fiberdem

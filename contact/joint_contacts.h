@@ -1,0 +1,161 @@
+// Contacts near the joints of fibers, by inclusion-exclusion: one continuous, conservative
+// contact with the union of two bonded capsules.
+//
+// Consecutive elements e, e+1 of a fiber share their joint: e's upper axis end E1 and
+// e+1's lower end E2 (equal in the rest state, micrometres apart under load) carry nearly
+// the same end sphere. A partner p touching the fiber near the joint overlaps both
+// capsules, and near the joint both contacts describe the same patch. Counting one of the
+// two by a rule (which one changes as the partner or the bond moves) switches the force;
+// every such rule tried pumped energy into packings (docs/validation.md, "Known defects").
+// Here no contact is ever switched. The contact with the union is
+//     C(e, p) + C(e+1, p) - C(J_e, p),
+// each term an ordinary contact of the contact model with its own spring, evaluated
+// whenever it touches, where J_e is the *joint sphere*: centre J = (E1 + E2)/2, radius the
+// mean of the two radii. Where the partner's closest point on e+1 is E2 (the partner is on
+// e's side of the joint) C(e+1, p) and C(J, p) are the same contact (the same sphere to
+// within the joint gap) and cancel, leaving C(e, p); at the joint of a straight fiber all
+// three coincide and the sum is one contact; on the concave side of a bent joint both
+// element contacts count and the joint sphere removes their common part. Each term is
+// the force of a potential (up to the law's own damping and friction), so the sum is too:
+// elastic impacts near a joint conserve energy as they do anywhere else, and a packing can
+// come to rest. Terms start and end touching at zero overlap, so nothing jumps.
+// For a partner at a joint of its own fiber too, (A_e u A_e+1) against (B_f u B_f+1) adds
+// the term + C(J_e, J_f) (the two joint spheres), completing the inclusion-exclusion.
+//
+// The joint sphere is a body without degrees of freedom of its own: its velocity is the
+// mean of the velocities of E1 and E2, its angular velocity the mean of the elements'. A
+// force f at a point x on it is applied as f/2 to each element at its joint end plus half
+// the moment (x - J) x f to each; this is the transpose of that velocity, so the power of
+// the contact is the same on the joint sphere and on the elements, and linear and angular
+// momentum are exact.
+//
+// Terms are listed at each neighbor-list rebuild from the pair slots: (J_e, p) where both
+// (e, p) and (e+1, p) are listed, (J_e, J_f) where all four pairs are. Their springs are
+// carried across rebuilds by a key of stable ids, like the pairs' (pair_history.h).
+// Forces are summed per element in a fixed order (a CSR built at rebuild): bit-identical on
+// any number of threads.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "contact/capsule_shape.h"
+#include "contact/contact_geometry.h"
+#include "contact/geometry/segment_segment.h"
+#include "contact/joint_neighbors.h"
+#include "contact/pair_history.h"
+#include "contact/relative_motion.h"
+#include "core/element_store.h"
+#include "core/neighbor_list.h"
+#include "core/parallel.h"
+
+namespace fiberdem {
+
+/// One term of the inclusion-exclusion: body i is always the joint sphere of element
+/// joint_i and joint_i+1; body j is element j, or (both_joints) the joint sphere of j and
+/// j+1. Weight -1 for a joint against an element, +1 for two joints.
+struct JointTerm {
+  std::uint32_t joint_i = 0;
+  std::uint32_t j = 0;
+  bool both_joints = false;
+  double weight() const { return both_joints ? 1.0 : -1.0; }
+};
+
+class JointContacts {
+ public:
+  /// After every neighbor-list rebuild. joint_slots is joint_neighbor_slots(store, list).
+  void on_rebuild(const ElementStore& store, const NeighborList& list,
+                  const std::vector<std::array<std::uint32_t, 4>>& joint_slots);
+
+  /// Evaluates every term and adds the weighted forces and torques to store.force/torque.
+  /// axis[e] = body_axis of element e (computed once per step by the caller).
+  template <class Model>
+  void compute(ElementStore& store, const std::vector<Vec3>& axis, const Model& model, double dt);
+
+  const std::vector<JointTerm>& terms() const { return terms_; }
+  /// Per term, after compute(): whether it touched this step.
+  const std::vector<std::uint8_t>& touching() const { return touching_; }
+  /// Per term: the state of its spring after this step (stale where not touching).
+  const std::vector<PairState>& state() const { return state_; }
+  std::size_t touching_count() const;
+
+ private:
+  struct Body {
+    Capsule shape;
+    Vec3 velocity, angular_velocity;
+    double mass;
+  };
+  static Body element_body(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e);
+  static Body joint_body(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e);
+  PairKey key(const ElementStore& s, const JointTerm& t) const;
+  void gather(ElementStore& s, const std::vector<Vec3>& axis);
+
+  std::vector<JointTerm> terms_;
+  std::vector<PairKey> keys_;
+  std::vector<PairState> state_;
+  std::vector<std::uint8_t> touching_;
+  std::vector<Vec3> force_i_, torque_i_, torque_j_;  ///< weighted; torque_i about J_i
+
+  // Per element, the (term, role) entries that act on it, ascending: CSR.
+  enum Role : std::uint8_t {
+    joint_lower_i,
+    joint_upper_i,
+    element_j,
+    joint_lower_j,
+    joint_upper_j
+  };
+  std::vector<std::uint32_t> entry_offsets_;
+  std::vector<std::uint32_t> entry_term_;
+  std::vector<Role> entry_role_;
+  std::vector<std::pair<PairKey, PairState>> saved_;  // scratch for the remap
+};
+
+inline JointContacts::Body JointContacts::element_body(const ElementStore& s,
+                                                       const std::vector<Vec3>& axis,
+                                                       std::size_t e) {
+  return {contact_capsule(s, axis[e], e), s.velocity[e], s.angular_velocity[e], s.mass[e]};
+}
+
+inline JointContacts::Body JointContacts::joint_body(const ElementStore& s,
+                                                     const std::vector<Vec3>& axis, std::size_t e) {
+  const std::size_t f = e + 1;
+  const Vec3 lever_e = s.half_length[e] * axis[e], lever_f = -s.half_length[f] * axis[f];
+  const Vec3 centre = 0.5 * ((s.position[e] + lever_e) + (s.position[f] + lever_f));
+  const Vec3 velocity = 0.5 * ((s.velocity[e] + s.angular_velocity[e].cross(lever_e)) +
+                               (s.velocity[f] + s.angular_velocity[f].cross(lever_f)));
+  return {Capsule{centre, axis[e], 0.0, 0.5 * (s.radius[e] + s.radius[f])}, velocity,
+          0.5 * (s.angular_velocity[e] + s.angular_velocity[f]), 0.5 * (s.mass[e] + s.mass[f])};
+}
+
+template <class Model>
+void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, const Model& model,
+                            double dt) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(terms_.size());
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const JointTerm& t = terms_[k];
+    const Body a = joint_body(s, axis, t.joint_i);
+    const Body b = t.both_joints ? joint_body(s, axis, t.j) : element_body(s, axis, t.j);
+    const double reach = a.shape.radius + b.shape.half_length + b.shape.radius;
+    ContactGeometry g;
+    if ((a.shape.centre - b.shape.centre).squaredNorm() > reach * reach ||
+        !touching_geometry(a.shape, b.shape, g)) {
+      touching_[k] = 0;
+      continue;
+    }
+    const PairState state = touching_[k] ? state_[k] : PairState{};
+    const RelativeMotion motion =
+        relative_motion(g, a.velocity, a.angular_velocity, b.velocity, b.angular_velocity);
+    const auto r = model.force(g, motion, state, a.mass * b.mass / (a.mass + b.mass), dt);
+    const double w = t.weight();
+    state_[k] = r.state;
+    touching_[k] = 1;
+    force_i_[k] = w * r.force_on_i;
+    torque_i_[k] = w * r.torque_on_i;
+    torque_j_[k] = w * r.torque_on_j;
+  }
+  gather(s, axis);
+}
+
+}  // namespace fiberdem
