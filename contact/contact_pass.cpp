@@ -10,15 +10,14 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   joint_slots_ = joint_neighbor_slots(s, list);
   joints_.on_rebuild(s, list, joint_slots_);
   const std::size_t n = list.pairs().size();
-  geometry_.resize(n);
   swapped_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     swapped_[k] = s.id[list.pairs()[k].i] > s.id[list.pairs()[k].j] ? 1 : 0;
   active_.assign(n, 0);
   normal_force_.assign(n, 0.0);
   force_first_.assign(n, Vec3::Zero());
-  torque_first_.assign(n, Vec3::Zero());
-  torque_second_.assign(n, Vec3::Zero());
+  point_.assign(n, Vec3::Zero());
+  clamped_.assign(n, 0);
   axis_.resize(s.size());
   contacts_per_element_.assign(s.size(), 0);
 }
@@ -26,35 +25,36 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
 void ContactPass::find_active(const ElementStore& s, const NeighborList& list) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-  // Parameter of element e in slot m's geometry (s for body i of the evaluation, t for j).
-  auto param_of = [&](std::uint32_t m, std::size_t e) {
-    const std::size_t body_i = swapped_[m] ? pairs[m].j : pairs[m].i;
-    return body_i == e ? geometry_[m].s : geometry_[m].t;
+  const auto& touching = history_.touching;
+  // Whether element e (side `side` of slot m) has its closest point at its joint in dir.
+  auto at_joint = [&](std::uint32_t m, int side, std::size_t e, int dir) {
+    const int end = dir > 0 ? 1 : 0;
+    return (clamped_[m] & clamped_bit(side, end)) != 0 &&
+           (dir > 0 ? bonded_above(s, e) : bonded_below(s, e));
   };
+  auto side_of = [&](std::uint32_t m, std::size_t e) { return pairs[m].i == e ? 0 : 1; };
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const ContactGeometry& g = geometry_[k];
     bool duplicate = false;
-    if (g.touching) {
+    if (touching[k]) {
       // Joint slots are ordered {i lower, i upper, j lower, j upper} for pairs()[k].i/j.
       const std::size_t elems[2] = {pairs[k].i, pairs[k].j};
       for (int side = 0; side < 2 && !duplicate; ++side) {
         const std::size_t e = elems[side];
-        const double p = param_of(static_cast<std::uint32_t>(k), e);
         for (int d = 0; d < 2 && !duplicate; ++d) {
           const int dir = d == 0 ? -1 : 1;
-          if (!at_joint(s, e, p, dir)) continue;
+          if (!at_joint(static_cast<std::uint32_t>(k), side, e, dir)) continue;
           const std::uint32_t m = joint_slots_[k][2 * side + d];
-          if (m == kNoSlot || !geometry_[m].touching) continue;
+          if (m == kNoSlot || !touching[m]) continue;
           const std::size_t f = dir > 0 ? e + 1 : e - 1;
-          const bool neighbour_at_joint = at_joint(s, f, param_of(m, f), -dir);
+          const bool neighbour_at_joint = at_joint(m, side_of(m, f), f, -dir);
           // Neighbour inside its element: it owns the contact. Both at the joint: the
           // lower element keeps it, so k is dropped when the neighbour is the lower one.
           duplicate = !neighbour_at_joint || dir < 0;
         }
       }
     }
-    active_[k] = g.touching && !duplicate ? 1 : 0;
+    active_[k] = touching[k] && !duplicate ? 1 : 0;
   }
 }
 
@@ -67,20 +67,31 @@ void ContactPass::gather(ElementStore& s, const NeighborList& list) {
     std::uint32_t count = 0;
     for (std::size_t k = list.slot_begin(e); k < list.slot_begin(e + 1); ++k) {
       const std::uint32_t slot = list.slots()[k];
-      if (!geometry_[slot].touching) continue;
+      if (!history_.touching[slot]) continue;
       count += active_[slot];
+      const Vec3 lever = point_[slot] - s.position[e];
       if (pairs[slot].i == static_cast<std::uint32_t>(e)) {
         f += force_first_[slot];
-        t += torque_first_[slot];
+        t += lever.cross(force_first_[slot]);
       } else {
+        const Vec3 on_second = -force_first_[slot];
         f -= force_first_[slot];
-        t += torque_second_[slot];
+        t += lever.cross(on_second);
       }
     }
     s.force[e] += f;
     s.torque[e] += t;
     contacts_per_element_[e] = count;
   }
+}
+
+ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const NeighborList& list,
+                                           std::size_t k) const {
+  const auto& pairs = list.pairs();
+  const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
+  const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
+  const Vec3 axis_a = body_axis(s.orientation[a]), axis_b = body_axis(s.orientation[b]);
+  return segment_segment(contact_capsule(s, axis_a, a), contact_capsule(s, axis_b, b));
 }
 
 std::size_t ContactPass::active_count() const {

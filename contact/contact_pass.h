@@ -1,7 +1,8 @@
 // The element-element contact pass, written once for any contact model:
-//   1. geometry of every listed pair (parallel over slots, each writes its own slot);
-//   2. the law on every touching pair, with its history, writing force, torques and the new
-//      state to its slot;
+//   1. geometry and law of every listed pair, with its history, in one loop (parallel over
+//      slots): a touching slot keeps its force, contact point, new state and where its
+//      closest points sit (at a joint end or not), nothing else -- the geometry itself is
+//      not stored (it is 200 bytes a slot, more than all the rest);
 //   3. the joint terms (contact/joint_contacts.h): a partner near a joint of a fiber
 //      touches both bonded elements, and the inclusion-exclusion with the joint sphere
 //      makes the sum one continuous, conservative contact (no pair is ever dropped);
@@ -10,6 +11,8 @@
 // Which touching pairs are *reported* as contacts (coordination, normals, the contact
 // normal forces of the result file) is decided apart, by the joint rule of
 // contact/joint_neighbors.h, so that a contact at a joint is counted once.
+// Torques are lever x force at the contact point (the models have no contact couples), so
+// the gather makes them from the stored point and force, bit for bit what the law gives.
 // Every step is a plain loop over flat arrays with a static schedule and no atomics, so the
 // result is bit-identical on any number of threads. Pairs are evaluated with body i = the
 // element of lower stable id, the frame the history is stored in.
@@ -42,13 +45,18 @@ class ContactPass {
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
   /// Per slot, after compute(): reported contact (touching and not a joint duplicate), and
-  /// for every touching slot its own normal force (N), force on pairs()[k].i and geometry
-  /// (the slots that are apart are left as they were: writing them would cost as much as
-  /// a contact's law). The force on an element also has the joint terms (joints()).
+  /// for every touching slot its own normal force (N), force on pairs()[k].i and contact
+  /// point (the slots that are apart are left as they were: writing them would cost as
+  /// much as a contact's law). The force on an element also has the joint terms (joints()).
   const std::vector<std::uint8_t>& active() const { return active_; }
   const std::vector<double>& normal_force() const { return normal_force_; }
   const std::vector<Vec3>& force_on_first() const { return force_first_; }
-  const std::vector<ContactGeometry>& geometry() const { return geometry_; }
+  const std::vector<Vec3>& contact_point() const { return point_; }
+  /// The geometry of slot k as compute() saw it (computed again: for measurements, which
+  /// ask at sample times; the store must be as compute() left it). Body i is the element
+  /// of lower stable id.
+  ContactGeometry slot_geometry(const ElementStore& store, const NeighborList& list,
+                                std::size_t k) const;
   /// Reported contacts of each element (coordination), after compute().
   const std::vector<std::uint32_t>& contacts_per_element() const { return contacts_per_element_; }
   /// After compute(): the state of every touching slot (history().state of a slot with
@@ -65,14 +73,34 @@ class ContactPass {
   PairHistory history_;
   JointContacts joints_;
   std::vector<std::array<std::uint32_t, 4>> joint_slots_;
-  std::vector<ContactGeometry> geometry_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
   std::vector<std::uint8_t> active_;
+  /// Per touching slot, where the closest axis points sit: kClampedBit(side, end) for
+  /// side 0 = pairs()[k].i, 1 = pairs()[k].j, end 0 = lower (-1), 1 = upper (+1).
+  std::vector<std::uint8_t> clamped_;
   std::vector<double> normal_force_;
-  std::vector<Vec3> force_first_, torque_first_, torque_second_;
+  std::vector<Vec3> force_first_, point_;
   std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
 };
+
+/// Bit of ContactPass's clamped flags: the closest point on side `side` of a slot
+/// (0 = pairs()[k].i, 1 = pairs()[k].j) sits at its lower (end 0) or upper (end 1) end.
+constexpr std::uint8_t clamped_bit(int side, int end) {
+  return static_cast<std::uint8_t>(1u << (2 * side + end));
+}
+
+/// The clamped flags of a geometry evaluated with body i = pairs()[k].j when swapped.
+inline std::uint8_t clamped_flags(const ContactGeometry& g, bool swapped) {
+  constexpr double kClamped = 1.0 - 1e-9;  // clamped parameters are exactly +-1; allow round-off
+  const double first = swapped ? g.t : g.s, second = swapped ? g.s : g.t;
+  std::uint8_t f = 0;
+  if (first <= -kClamped) f |= clamped_bit(0, 0);
+  if (first >= kClamped) f |= clamped_bit(0, 1);
+  if (second <= -kClamped) f |= clamped_bit(1, 0);
+  if (second >= kClamped) f |= clamped_bit(1, 1);
+  return f;
+}
 
 template <class Model>
 void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model& model,
@@ -84,33 +112,22 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
 #pragma omp parallel for schedule(static) if (parallel_worth(elements))
   for (std::ptrdiff_t e = 0; e < elements; ++e)
     axis_[e] = body_axis(s.orientation[e]);
+    // Geometry and law of every listed pair. The history is updated in place: slot k reads
+    // and writes only its own state.
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-    // Bounding spheres apart: no contact (cheapest test; exact for spheres).
+    // Bounding spheres apart: no contact (cheapest test; exact for spheres). Otherwise the
+    // closest axis points decide before any more of the geometry is computed (a third to
+    // a half of the listed pairs are apart).
     const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
-    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
-      geometry_[k].touching = false;
-      continue;
-    }
-    // Otherwise the closest axis points decide before any more of the geometry is computed
-    // or written (a third to a half of the listed pairs are apart).
-    const Capsule ca = contact_capsule(s, axis_[a], a), cb = contact_capsule(s, axis_[b], b);
-    if (!touching_geometry(ca, cb, geometry_[k])) geometry_[k].touching = false;
-  }
-  find_active(s, list);
-  // The law on the touching pairs. The history is updated in place: slot k reads and
-  // writes only its own state.
-#pragma omp parallel for schedule(static) if (parallel_worth(n))
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const ContactGeometry& g = geometry_[k];
-    if (!g.touching) {
+    ContactGeometry g;
+    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach ||
+        !touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
       history_.touching[k] = 0;
       continue;
     }
-    const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
-    const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
     const PairState state = history_.touching[k] ? history_.state[k] : PairState{};
     const RelativeMotion motion = relative_motion(g, s.velocity[a], s.angular_velocity[a],
                                                   s.velocity[b], s.angular_velocity[b]);
@@ -119,16 +136,11 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     history_.state[k] = r.state;
     history_.touching[k] = 1;
     normal_force_[k] = r.normal_force;
-    if (swapped_[k]) {
-      force_first_[k] = -r.force_on_i;
-      torque_first_[k] = r.torque_on_j;
-      torque_second_[k] = r.torque_on_i;
-    } else {
-      force_first_[k] = r.force_on_i;
-      torque_first_[k] = r.torque_on_i;
-      torque_second_[k] = r.torque_on_j;
-    }
+    force_first_[k] = swapped_[k] ? Vec3(-r.force_on_i) : r.force_on_i;
+    point_[k] = g.point;
+    clamped_[k] = clamped_flags(g, swapped_[k]);
   }
+  find_active(s, list);
   gather(s, list);
   joints_.compute(s, axis_, model, dt);
 }

@@ -47,12 +47,4 @@ inline Capsule contact_capsule(const ElementStore& s, const Vec3& axis, std::siz
   return Capsule{s.position[e], axis, s.half_length[e], s.radius[e]};
 }
 
-/// Whether parameter s in [-1, 1] of element e sits at the joint with its lower (dir = -1)
-/// or upper (dir = +1) bonded neighbour.
-inline bool at_joint(const ElementStore& s, std::size_t e, double param, int dir) {
-  constexpr double kClamped = 1.0 - 1e-9;  // clamped parameters are exactly +-1; allow round-off
-  return dir > 0 ? param >= kClamped && bonded_above(s, e)
-                 : param <= -kClamped && bonded_below(s, e);
-}
-
 }  // namespace fiberdem

@@ -68,11 +68,11 @@ double unbalanced_force_ratio(const Simulation& sim) {
 Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
   Eigen::Matrix3d phi = Eigen::Matrix3d::Zero();
   const auto& active = sim.contacts().active();
-  const auto& g = sim.contacts().geometry();
   std::size_t n = 0;
   for (std::size_t k = 0; k < active.size(); ++k)
     if (active[k]) {
-      phi += g[k].normal * g[k].normal.transpose();
+      const Vec3 normal = sim.contacts().slot_geometry(sim.elements(), sim.neighbors(), k).normal;
+      phi += normal * normal.transpose();
       ++n;
     }
   return n ? Eigen::Matrix3d(phi / static_cast<double>(n)) : phi;
