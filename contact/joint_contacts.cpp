@@ -47,8 +47,7 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
   state_.assign(n, PairState{});
   touching_.assign(n, 0);
   force_i_.assign(n, Vec3::Zero());
-  torque_i_.assign(n, Vec3::Zero());
-  torque_j_.assign(n, Vec3::Zero());
+  point_.assign(n, Vec3::Zero());
   for (std::size_t k = 0; k < n; ++k) {
     keys_[k] = key(s, terms_[k]);
     const auto it =
@@ -98,29 +97,23 @@ void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
     for (std::uint32_t q = entry_offsets_[e]; q < entry_offsets_[e + 1]; ++q) {
       const std::uint32_t k = entry_term_[q];
       if (!touching_[k]) continue;
-      switch (entry_role_[q]) {
-        case element_j:
-          f -= force_i_[k];
-          t += torque_j_[k];
-          break;
-        case joint_lower_i:
-        case joint_upper_i: {
-          // Half the force at the joint end, half the moment about the joint centre.
-          const Vec3 half = 0.5 * force_i_[k];
-          const Vec3 lever = entry_role_[q] == joint_lower_i ? end_lever : Vec3(-end_lever);
-          f += half;
-          t += lever.cross(half) + 0.5 * torque_i_[k];
-          break;
-        }
-        case joint_lower_j:
-        case joint_upper_j: {
-          const Vec3 half = -0.5 * force_i_[k];
-          const Vec3 lever = entry_role_[q] == joint_lower_j ? end_lever : Vec3(-end_lever);
-          f += half;
-          t += lever.cross(half) + 0.5 * torque_j_[k];
-          break;
-        }
+      const Role role = entry_role_[q];
+      if (role == element_j) {
+        const Vec3 on_j = -force_i_[k];
+        f += on_j;
+        t += (point_[k] - s.position[e]).cross(on_j);
+        continue;
       }
+      // A joint sphere: half the force at the joint end of e, half the moment about the
+      // joint centre (the lower element of the joint is e or e-1).
+      const bool lower = role == joint_lower_i || role == joint_lower_j;
+      const Vec3 on =
+          role == joint_lower_i || role == joint_upper_i ? force_i_[k] : Vec3(-force_i_[k]);
+      const Vec3 centre = joint_sphere(s, axis, lower ? e : e - 1).centre;
+      const Vec3 half = 0.5 * on;
+      f += half;
+      t +=
+          (lower ? end_lever : Vec3(-end_lever)).cross(half) + 0.5 * (point_[k] - centre).cross(on);
     }
     s.force[e] += f;
     s.torque[e] += t;

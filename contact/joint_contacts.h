@@ -81,13 +81,10 @@ class JointContacts {
   std::size_t touching_count() const;
 
  private:
-  struct Body {
-    Capsule shape;
+  struct Motion {
     Vec3 velocity, angular_velocity;
     double mass;
   };
-  static Body element_body(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e);
-  static Body joint_body(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e);
   PairKey key(const ElementStore& s, const JointTerm& t) const;
   void gather(ElementStore& s, const std::vector<Vec3>& axis);
 
@@ -95,7 +92,8 @@ class JointContacts {
   std::vector<PairKey> keys_;
   std::vector<PairState> state_;
   std::vector<std::uint8_t> touching_;
-  std::vector<Vec3> force_i_, torque_i_, torque_j_;  ///< weighted; torque_i about J_i
+  std::vector<Vec3> force_i_;  ///< weighted force on body i (the joint sphere), N
+  std::vector<Vec3> point_;    ///< contact point, m
 
   // Per element, the (term, role) entries that act on it, ascending: CSR.
   enum Role : std::uint8_t {
@@ -111,21 +109,24 @@ class JointContacts {
   std::vector<std::pair<PairKey, PairState>> saved_;  // scratch for the remap
 };
 
-inline JointContacts::Body JointContacts::element_body(const ElementStore& s,
-                                                       const std::vector<Vec3>& axis,
-                                                       std::size_t e) {
-  return {contact_capsule(s, axis[e], e), s.velocity[e], s.angular_velocity[e], s.mass[e]};
+/// The joint sphere of elements e and e+1: centre (E1 + E2)/2, the mean radius.
+inline Capsule joint_sphere(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e) {
+  const std::size_t f = e + 1;
+  const Vec3 end_e = s.position[e] + s.half_length[e] * axis[e];
+  const Vec3 end_f = s.position[f] - s.half_length[f] * axis[f];
+  return Capsule{0.5 * (end_e + end_f), axis[e], 0.0, 0.5 * (s.radius[e] + s.radius[f])};
 }
 
-inline JointContacts::Body JointContacts::joint_body(const ElementStore& s,
-                                                     const std::vector<Vec3>& axis, std::size_t e) {
+/// The joint sphere's motion: the mean velocity of the two joint ends, the mean angular
+/// velocity and mass of the two elements.
+inline void joint_motion(const ElementStore& s, const std::vector<Vec3>& axis, std::size_t e,
+                         Vec3& velocity, Vec3& angular_velocity, double& mass) {
   const std::size_t f = e + 1;
   const Vec3 lever_e = s.half_length[e] * axis[e], lever_f = -s.half_length[f] * axis[f];
-  const Vec3 centre = 0.5 * ((s.position[e] + lever_e) + (s.position[f] + lever_f));
-  const Vec3 velocity = 0.5 * ((s.velocity[e] + s.angular_velocity[e].cross(lever_e)) +
-                               (s.velocity[f] + s.angular_velocity[f].cross(lever_f)));
-  return {Capsule{centre, axis[e], 0.0, 0.5 * (s.radius[e] + s.radius[f])}, velocity,
-          0.5 * (s.angular_velocity[e] + s.angular_velocity[f]), 0.5 * (s.mass[e] + s.mass[f])};
+  velocity = 0.5 * ((s.velocity[e] + s.angular_velocity[e].cross(lever_e)) +
+                    (s.velocity[f] + s.angular_velocity[f].cross(lever_f)));
+  angular_velocity = 0.5 * (s.angular_velocity[e] + s.angular_velocity[f]);
+  mass = 0.5 * (s.mass[e] + s.mass[f]);
 }
 
 template <class Model>
@@ -135,25 +136,32 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const JointTerm& t = terms_[k];
-    const Body a = joint_body(s, axis, t.joint_i);
-    const Body b = t.both_joints ? joint_body(s, axis, t.j) : element_body(s, axis, t.j);
-    const double reach = a.shape.radius + b.shape.half_length + b.shape.radius;
+    const Capsule a = joint_sphere(s, axis, t.joint_i);
+    const Capsule b =
+        t.both_joints ? joint_sphere(s, axis, t.j) : contact_capsule(s, axis[t.j], t.j);
+    const double reach = a.radius + b.half_length + b.radius;
     ContactGeometry g;
-    if ((a.shape.centre - b.shape.centre).squaredNorm() > reach * reach ||
-        !touching_geometry(a.shape, b.shape, g)) {
+    if ((a.centre - b.centre).squaredNorm() > reach * reach || !touching_geometry(a, b, g)) {
       touching_[k] = 0;
       continue;
     }
+    Vec3 v_a, w_a, v_b, w_b;
+    double m_a, m_b;
+    joint_motion(s, axis, t.joint_i, v_a, w_a, m_a);
+    if (t.both_joints) {
+      joint_motion(s, axis, t.j, v_b, w_b, m_b);
+    } else {
+      v_b = s.velocity[t.j];
+      w_b = s.angular_velocity[t.j];
+      m_b = s.mass[t.j];
+    }
     const PairState state = touching_[k] ? state_[k] : PairState{};
-    const RelativeMotion motion =
-        relative_motion(g, a.velocity, a.angular_velocity, b.velocity, b.angular_velocity);
-    const auto r = model.force(g, motion, state, a.mass * b.mass / (a.mass + b.mass), dt);
-    const double w = t.weight();
+    const RelativeMotion motion = relative_motion(g, v_a, w_a, v_b, w_b);
+    const auto r = model.force(g, motion, state, m_a * m_b / (m_a + m_b), dt);
     state_[k] = r.state;
     touching_[k] = 1;
-    force_i_[k] = w * r.force_on_i;
-    torque_i_[k] = w * r.torque_on_i;
-    torque_j_[k] = w * r.torque_on_j;
+    force_i_[k] = t.weight() * r.force_on_i;
+    point_[k] = g.point;
   }
   gather(s, axis);
 }
