@@ -307,11 +307,8 @@ TEST_CASE("momentum: linear and angular momentum are conserved in a fiber-fiber 
   // momentum change only by round-off. Bound: 1e-12 of sum |m v| (of sum |x m v| + |I w|
   // for L) -- ~3000 steps each adding a few ulps.
   SingleThread one_thread;
-  SceneMaterial m;
-  m.bond_damping = 0.1;
-  ContactSceneSettings c;
-  c.restitution = 0.5;
-  c.friction = 0.5;
+  const SceneMaterial m = dissipative_material();
+  ContactSceneSettings c = dissipative_contacts();
   c.duration = 0.03;
   const double length = 3 * kElementAxis + kDiameter;
   // Mostly along y and mostly along z, 3.8 mm apart in x, closing at 0.4 m/s.
@@ -324,26 +321,15 @@ TEST_CASE("momentum: linear and angular momentum are conserved in a fiber-fiber 
                                        Vec3(-0.2, 0.0, -0.03), Vec3(-8, 2, 4));
   Simulation sim(parse_experiment(text, "momentum.yaml"));
   REQUIRE(sim.contacts().active_count() == 0);
-  const ElementStore& s = sim.elements();
-  auto scales = [&] {
-    double p = 0.0, l = 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      p += s.mass[i] * s.velocity[i].norm();
-      l += s.position[i].cross(s.mass[i] * s.velocity[i]).norm() + spin_momentum(s, i).norm();
-    }
-    return std::pair{p, l};
-  };
-  const Vec3 p0 = linear_momentum(s), l0 = angular_momentum(s);
-  const auto [p_scale, l_scale] = scales();
-  double dp = 0.0, dl = 0.0;
+  MomentumWatch watch(sim.elements());
   int contact_steps = 0;
   const std::uint64_t n = steps_for(c.duration, sim.time_step());
   for (std::uint64_t k = 0; k < n; ++k) {
     sim.step();
     if (sim.contacts().active_count() > 0) ++contact_steps;
-    dp = std::max(dp, (linear_momentum(s) - p0).norm() / p_scale);
-    dl = std::max(dl, (angular_momentum(s) - l0).norm() / l_scale);
+    watch.update();
   }
+  const double dp = watch.linear, dl = watch.angular;
   report("momentum: steps in contact", contact_steps);
   report("momentum: max |P - P0|/sum|m v|", dp);
   report("momentum: max |L - L0|/(sum|x m v| + |I w|)", dl);

@@ -30,11 +30,8 @@ TEST_CASE("momentum: a collision of two fibers at their joints conserves momentu
   // test_contact_conservation.cpp: 1e-12 of sum |m v| (of sum |x m v| + |I w| for L), a few
   // ulps per step over ~1000 steps.
   SingleThread one_thread;
-  SceneMaterial m;
-  m.bond_damping = 0.1;
-  ContactSceneSettings c;
-  c.restitution = 0.5;
-  c.friction = 0.5;
+  const SceneMaterial m = dissipative_material();
+  const ContactSceneSettings c = dissipative_contacts();
   const double length = 2 * kElementAxis + kDiameter;
   const Vec3 a = Vec3::UnitY(), b = Vec3(1.0, 0.0, 0.05).normalized();
   const Vec3 centre_b(0.0, 0.0, kDiameter + 2e-6);
@@ -43,34 +40,22 @@ TEST_CASE("momentum: a collision of two fibers at their joints conserves momentu
                            fiber_entry(centre_b - 0.5 * length * b, centre_b + 0.5 * length * b,
                                        kDiameter, 2, Vec3(0.02, -0.01, -0.3), Vec3(4, 2, 6));
   Simulation sim(parse_experiment(text, "joints.yaml"));
-  const ElementStore& s = sim.elements();
-  auto scales = [&] {
-    double p = 0.0, l = 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      p += s.mass[i] * s.velocity[i].norm();
-      l += s.position[i].cross(s.mass[i] * s.velocity[i]).norm() + spin_momentum(s, i).norm();
-    }
-    return std::pair{p, l};
-  };
-  const Vec3 p0 = linear_momentum(s), l0 = angular_momentum(s);
-  const auto [p_scale, l_scale] = scales();
-  double dp = 0.0, dl = 0.0;
+  MomentumWatch watch(sim.elements());
   int steps_with_joint_pair = 0, most_terms = 0;
   bool started = false;
   for (int k = 0; k < 200000; ++k) {
     sim.step();
+    watch.update();
     const JointContacts& joints = sim.contacts().joints();
     int joint_pair = 0;
     for (std::size_t t = 0; t < joints.terms().size(); ++t)
       if (joints.touching()[t] && joints.terms()[t].both_joints) ++joint_pair;
-    const int touching = static_cast<int>(joints.touching_count());
-    most_terms = std::max(most_terms, touching);
+    most_terms = std::max(most_terms, static_cast<int>(joints.touching_count()));
     if (joint_pair > 0) ++steps_with_joint_pair;
-    dp = std::max(dp, (linear_momentum(s) - p0).norm() / p_scale);
-    dl = std::max(dl, (angular_momentum(s) - l0).norm() / l_scale);
     if (sim.contacts().history().touching_count() > 0) started = true;
     if (started && sim.contacts().history().touching_count() == 0) break;  // over
   }
+  const double dp = watch.linear, dl = watch.angular;
   report("joint collision: steps with the joint-joint term touching", steps_with_joint_pair);
   report("joint collision: most joint terms touching at once", most_terms);
   report("joint collision: max |P - P0|/sum|m v|", dp);

@@ -18,6 +18,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +27,7 @@
 #include <string>
 
 #include "core/capsule.h"
+#include "core/element_store.h"
 #include "core/vec.h"
 
 namespace fiberdem::validation {
@@ -224,5 +226,43 @@ inline std::string fiber_entry(const Vec3& start, const Vec3& end, double diamet
          "\n      velocity: " + yaml(velocity) +
          "\n      angular_velocity: " + yaml(angular_velocity) + "\n" + extra;
 }
+
+/// Material and contact settings of the momentum tests: friction, restitution and bond
+/// damping all on, so that every dissipative force is exercised.
+inline SceneMaterial dissipative_material() {
+  SceneMaterial m;
+  m.bond_damping = 0.1;
+  return m;
+}
+inline ContactSceneSettings dissipative_contacts() {
+  ContactSceneSettings c;
+  c.restitution = 0.5;
+  c.friction = 0.5;
+  return c;
+}
+
+/// Largest change of linear and angular momentum since construction, relative to
+/// sum |m v| and to sum |x m v| + |I w| (the scales round-off is measured against).
+class MomentumWatch {
+ public:
+  explicit MomentumWatch(const ElementStore& s)
+      : s_(s), p0_(linear_momentum(s)), l0_(angular_momentum(s)) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      p_scale_ += s.mass[i] * s.velocity[i].norm();
+      l_scale_ +=
+          s.position[i].cross(s.mass[i] * s.velocity[i]).norm() + spin_momentum(s, i).norm();
+    }
+  }
+  void update() {
+    linear = std::max(linear, (linear_momentum(s_) - p0_).norm() / p_scale_);
+    angular = std::max(angular, (angular_momentum(s_) - l0_).norm() / l_scale_);
+  }
+  double linear = 0.0, angular = 0.0;
+
+ private:
+  const ElementStore& s_;
+  Vec3 p0_, l0_;
+  double p_scale_ = 0.0, l_scale_ = 0.0;
+};
 
 }  // namespace fiberdem::validation
