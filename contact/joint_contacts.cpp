@@ -17,11 +17,7 @@ PairKey JointContacts::key(const ElementStore& s, const JointTerm& t) const {
 
 void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
                                const std::vector<std::array<std::uint32_t, 4>>& joint_slots) {
-  saved_.clear();
-  for (std::size_t k = 0; k < terms_.size(); ++k)
-    if (touching_[k]) saved_.emplace_back(keys_[k], state_[k]);
-  std::sort(saved_.begin(), saved_.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  saved_.save(keys_, state_, touching_);
 
   // Terms in slot order (a deterministic function of the list). Slot table entries:
   // {i lower, i upper, j lower, j upper}.
@@ -50,13 +46,7 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
   point_.assign(n, Vec3::Zero());
   for (std::size_t k = 0; k < n; ++k) {
     keys_[k] = key(s, terms_[k]);
-    const auto it =
-        std::lower_bound(saved_.begin(), saved_.end(), keys_[k],
-                         [](const auto& e, const PairKey& key) { return e.first < key; });
-    if (it != saved_.end() && it->first == keys_[k]) {
-      state_[k] = it->second;
-      touching_[k] = 1;
-    }
+    touching_[k] = saved_.find(keys_[k], state_[k]) ? 1 : 0;
   }
 
   // Per element, the terms acting on it (counting sort: ascending term within an element).

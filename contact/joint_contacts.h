@@ -106,7 +106,7 @@ class JointContacts {
   std::vector<std::uint32_t> entry_offsets_;
   std::vector<std::uint32_t> entry_term_;
   std::vector<Role> entry_role_;
-  std::vector<std::pair<PairKey, PairState>> saved_;  // scratch for the remap
+  SavedStates saved_;  // scratch for the remap
 };
 
 /// The joint sphere of elements e and e+1: centre (E1 + E2)/2, the mean radius.

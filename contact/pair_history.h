@@ -27,6 +27,19 @@ struct PairKey {
   }
 };
 
+/// States of the touching contacts, saved by key before a rebuild and found again after
+/// it (sorted once, binary search per new slot).
+class SavedStates {
+ public:
+  void save(const std::vector<PairKey>& keys, const std::vector<PairState>& state,
+            const std::vector<std::uint8_t>& touching);
+  /// Sets state to the saved state of key and returns true, or returns false.
+  bool find(const PairKey& key, PairState& state) const;
+
+ private:
+  std::vector<std::pair<PairKey, PairState>> saved_;
+};
+
 class PairHistory {
  public:
   /// Moves the history onto the slots of a freshly built list. `store` gives the ids of
@@ -41,8 +54,8 @@ class PairHistory {
   std::size_t touching_count() const;
 
  private:
-  std::vector<std::pair<PairKey, PairState>> saved_;  // scratch for remap
-  std::vector<PairKey> keys_;                         // key of each current slot
+  SavedStates saved_;          // scratch for remap
+  std::vector<PairKey> keys_;  // key of each current slot
 };
 
 /// Key of the pair (a, b) of store elements.
