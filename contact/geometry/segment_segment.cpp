@@ -82,31 +82,73 @@ Vec3 normal_of_meeting_axes(const Capsule& a, const Capsule& b, const Vec3& axis
   return n;
 }
 
+// Squared distance from X = x0 + lambda m to the axis segment of one capsule, as scalar
+// quadratics in lambda. The foot of X on the axis line is at t(lambda) = start + along
+// lambda (from the centre); while it is inside [-h, h] the distance is to the line,
+// |p0 + lambda (m - along axis)|^2 with p0 the part of x0 - centre across the axis; past
+// an end it is the distance to that end point, |x0 - end + lambda m|^2. Each is set up
+// once per chord from vectors (no cancellation: every coefficient is a dot product of the
+// vectors the old per-point evaluation formed), so the depth at a point costs two
+// multiply-adds and a square root instead of a projection and a norm.
+struct AxisDistance {
+  double start = 0.0, along = 0.0, half_length = 0.0;
+  // Coefficients c0 + c1 lambda + c2 lambda^2 of the squared distance: to the line, to the
+  // end at -h, to the end at +h.
+  double line[3] = {0.0, 0.0, 0.0}, low[3] = {0.0, 0.0, 1.0}, high[3] = {0.0, 0.0, 1.0};
+
+  AxisDistance() = default;
+  AxisDistance(const Capsule& c, const Vec3& x0, const Vec3& m) {
+    const Vec3 d0 = x0 - c.centre;
+    start = d0.dot(c.axis);
+    along = m.dot(c.axis);
+    half_length = c.half_length;
+    const Vec3 across = d0 - start * c.axis;
+    line[0] = across.squaredNorm();
+    line[1] = 2.0 * across.dot(m);
+    line[2] = (1.0 - along) * (1.0 + along);
+    const Vec3 from_low = d0 + c.half_length * c.axis, from_high = d0 - c.half_length * c.axis;
+    low[0] = from_low.squaredNorm();
+    low[1] = 2.0 * from_low.dot(m);
+    high[0] = from_high.squaredNorm();
+    high[1] = 2.0 * from_high.dot(m);
+  }
+
+  const double* piece(double lambda) const {
+    const double t = start + along * lambda;
+    return t < -half_length ? low : (t > half_length ? high : line);
+  }
+  static double value(const double* q, double lambda) {
+    return std::max(0.0, q[0] + lambda * (q[1] + lambda * q[2]));
+  }
+  double distance(double lambda) const { return std::sqrt(value(piece(lambda), lambda)); }
+  // The distance and its derivative in lambda (0 where the distance is 0).
+  double distance(double lambda, double& slope) const {
+    const double* q = piece(lambda);
+    const double d = std::sqrt(value(q, lambda));
+    slope = d > 0.0 ? 0.5 * (q[1] + 2.0 * lambda * q[2]) / d : 0.0;
+    return d;
+  }
+};
+
 // Depth sum g(X) = (r_a - dist(X, axis a)) + (r_b - dist(X, axis b)) along the chord
 // X = x0 + lambda m, and its derivative in lambda. g is concave (a distance to a convex
 // set is convex), g(0) >= delta > 0, so {g > 0} is one interval around lambda = 0.
 struct ChordFunction {
-  const Capsule& a;
-  const Capsule& b;
-  Vec3 x0, m;
+  double radius_sum;
+  AxisDistance da, db;
+
+  ChordFunction(const Capsule& a, const Capsule& b, const Vec3& x0, const Vec3& m)
+      : radius_sum(a.radius + b.radius), da(a, x0, m), db(b, x0, m) {}
 
   void evaluate(double lambda, double& g, double& slope) const {
-    const Vec3 x = x0 + lambda * m;
-    g = a.radius + b.radius;
-    slope = 0.0;
-    for (const Capsule* c : {&a, &b}) {
-      const double u = std::clamp((x - c->centre).dot(c->axis), -c->half_length, c->half_length);
-      const Vec3 away = x - (c->centre + u * c->axis);
-      const double d = away.norm();
-      g -= d;
-      if (d > 0.0) slope -= away.dot(m) / d;
-    }
+    double slope_a, slope_b;
+    const double d_a = da.distance(lambda, slope_a), d_b = db.distance(lambda, slope_b);
+    g = radius_sum - d_a - d_b;
+    slope = -slope_a - slope_b;
   }
 
   double depth(double lambda) const {
-    double g, slope;
-    evaluate(lambda, g, slope);
-    return std::max(0.0, g);
+    return std::max(0.0, radius_sum - da.distance(lambda) - db.distance(lambda));
   }
 
   // Integral of g over [-backward, forward] and its first moment, by 4-point
@@ -117,12 +159,10 @@ struct ChordFunction {
     std::array<double, 6> cuts{};
     int count = 0;
     cuts[count++] = -backward;
-    for (const Capsule* c : {&a, &b}) {
-      const double along = m.dot(c->axis);
-      if (std::abs(along) < 1e-12) continue;  // the chord crosses this axis: one foot only
-      const double start = (x0 - c->centre).dot(c->axis);
+    for (const AxisDistance* c : {&da, &db}) {
+      if (std::abs(c->along) < 1e-12) continue;  // the chord crosses this axis: one foot only
       for (const double end : {-c->half_length, c->half_length}) {
-        const double cut = (end - start) / along;
+        const double cut = (end - c->start) / c->along;
         if (cut > -backward && cut < forward) cuts[count++] = cut;
       }
     }
@@ -388,7 +428,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
           crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord)) {
         return chord;
       }
-      const ChordFunction depth{a, b, x0, m};
+      const ChordFunction depth(a, b, x0, m);
       // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
       const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
                                       (x0 - b.centre).norm() + b.half_length + b.radius);
