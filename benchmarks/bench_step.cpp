@@ -14,7 +14,10 @@
 // Run (Release build): build/benchmarks/bench_step --case a,b,c --repeats 5
 // Options: --case LIST  --steps N  --warmup N  --repeats R  --threads LIST  --cache DIR
 //          --skin F (skin / r, default: the simulation's own)  --reorder N (steps, 0 = off)
-// Prints one markdown row per case and thread count: medians over the repeats.
+//          --memory 1 (per-array bytes per element of each case, after the warm-up)
+// Prints one markdown row per case and thread count: medians over the repeats, then, for
+// each case, the peak RSS of a run of that case alone in a fresh process (this binary
+// re-run with --rss-case), above the process's RSS once the cache is loaded.
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -28,6 +31,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "boundary/triaxial_box.h"
@@ -287,6 +291,15 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// kB field of /proc/self/status (VmRSS: now, VmHWM: peak); -1 if unavailable.
+long status_kib(const char* field) {
+  std::ifstream f("/proc/self/status");
+  const std::string key = std::string(field) + ":";
+  for (std::string line; std::getline(f, line);)
+    if (line.rfind(key, 0) == 0) return std::stol(line.substr(key.size()));
+  return -1;
+}
+
 long rss_kib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -326,6 +339,74 @@ Sample time_run(const Cached& c, int threads, int warmup, int steps, double skin
   return out;
 }
 
+// Bytes per element of every per-element, per-pair and per-bond array of a case (vector
+// capacities, after the warm-up), as a markdown table. The contact pass's private arrays
+// are sized from its public ones (same slot count) and the types declared in its header.
+void memory_audit(const std::string& name, const Cached& c, int warmup) {
+  ExperimentConfig cfg = base_config({"", 1.0, 1, 1, 0.1});
+  cfg.numerics.impact_speed = c.impact_speed;
+  Simulation sim(cfg, setup_from(c));
+  for (int k = 0; k < warmup; ++k)
+    sim.step();
+  const double n = static_cast<double>(sim.elements().size());
+  const ElementStore& s = sim.elements();
+  const BondStore& b = sim.bonds();
+  const ContactPass& cp = sim.contacts();
+  const double slots = static_cast<double>(cp.geometry().capacity());
+  auto cap = [](const auto& v) {
+    return static_cast<double>(v.capacity() *
+                               sizeof(typename std::decay_t<decltype(v)>::value_type));
+  };
+  const double store = cap(s.position) + cap(s.orientation) + cap(s.velocity) +
+                       cap(s.angular_velocity) + cap(s.force) + cap(s.torque) + cap(s.radius) +
+                       cap(s.half_length) + cap(s.mass) + cap(s.inertia_axial) +
+                       cap(s.inertia_transverse) + cap(s.fiber) + cap(s.id) + cap(s.fixed) +
+                       cap(s.external_force) + cap(s.external_torque) + cap(s.first);
+  const double bonds = cap(b.active) + cap(b.params) + cap(b.rest_rotation) +
+                       cap(b.force_on_lower) + cap(b.torque_on_lower) + cap(b.torque_on_upper) +
+                       cap(b.axial_force) + cap(b.energy);
+  const double geometry = cap(cp.geometry());
+  const double forces = cap(cp.normal_force()) + 3.0 * cap(cp.force_on_first());
+  // history: state + touching + keys (2 x 8 B) + the remap scratch (pair of key, state);
+  // joint slots (4 x 4 B), swapped and active flags (1 B each), axis (24 B) and contact
+  // counts (4 B) per element.
+  const double history = slots * (sizeof(PairState) + 1 + 16);
+  const double other = slots * (16 + 1 + 1) + n * (sizeof(Vec3) + 4);
+  const double list = static_cast<double>(sim.neighbors().memory_bytes());
+  const double walls = static_cast<double>(sim.wall_contacts().memory_bytes());
+  std::printf("\nmemory of case %s: %.0f elements, %.2f listed pairs per element\n\n", name.c_str(),
+              n, slots / n);
+  std::printf("| array | B/element |\n|---|---|\n");
+  const std::pair<const char*, double> rows[] = {
+      {"element store (17 arrays)", store},
+      {"bond store (8 arrays)", bonds},
+      {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
+      {"wall contacts (per element x wall x end)", walls},
+      {"contact pass: ContactGeometry per slot", geometry},
+      {"contact pass: normal force, force, 2 torques per slot", forces},
+      {"contact pass: pair history (state, touching, keys)", history},
+      {"contact pass: joint slots, flags, axes, counts", other},
+  };
+  double total = 0.0;
+  for (const auto& [label, bytes] : rows) {
+    std::printf("| %s | %.0f |\n", label, bytes / n);
+    total += bytes;
+  }
+  std::printf("| **total** | **%.0f** |\n", total / n);
+}
+
+// Child mode (--rss-case): one run of the case in this fresh process; prints the peak RSS
+// above the RSS once the cache is loaded, per element.
+int rss_child(const std::string& name, const std::string& cache, int warmup, int steps) {
+  const Cached c = cached_packing(name, cache);
+  const long base = status_kib("VmRSS");
+  time_run(c, 1, warmup, steps, 0.0, 0);
+  const long peak = status_kib("VmHWM");
+  std::printf("%.0f\n",
+              1024.0 * static_cast<double>(peak - base) / static_cast<double>(c.x.size()));
+  return 0;
+}
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -338,7 +419,8 @@ std::vector<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   std::string cases = "a,b,c", thread_list = "1,2", cache = "bench_cache";
-  int repeats = 5, warmup = 200, steps = 0, reorder = 0;
+  std::string rss_case;
+  int repeats = 5, warmup = 200, steps = 0, reorder = 0, memory = 0;
   double skin = 0.0;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = argv[k], value = argv[k + 1];
@@ -358,11 +440,16 @@ int main(int argc, char** argv) {
       skin = std::stod(value);
     else if (key == "--reorder")
       reorder = std::stoi(value);
+    else if (key == "--memory")
+      memory = std::stoi(value);
+    else if (key == "--rss-case")
+      rss_case = value;
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
     }
   }
+  if (!rss_case.empty()) return rss_child(rss_case, cache, warmup, steps > 0 ? steps : 20);
   const long rss_start = rss_kib();
   std::printf(
       "| case | elements | threads | element-steps/s | us/element-step | speed-up | "
@@ -410,5 +497,22 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
+  std::printf(
+      "\npeak RSS of one 1-thread run per case in its own process, above the loaded cache:\n");
+  for (const std::string& name : split(cases)) {
+    const std::string cmd = "/proc/self/exe --rss-case " + name + " --cache '" + cache +
+                            "' --warmup " + std::to_string(warmup) + " --steps " +
+                            std::to_string(steps > 0 ? steps : 20);
+    FILE* child = popen(cmd.c_str(), "r");
+    double per_element = -1.0;
+    if (child) {
+      if (std::fscanf(child, "%lf", &per_element) != 1) per_element = -1.0;
+      pclose(child);
+    }
+    std::printf("  %s: %.0f B/element\n", name.c_str(), per_element);
+  }
+  if (memory)
+    for (const std::string& name : split(cases))
+      memory_audit(name, cached_packing(name, cache), warmup);
   return 0;
 }

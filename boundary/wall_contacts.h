@@ -41,6 +41,12 @@ class WallContacts {
   std::size_t active_count() const;
   /// Normal force of every touching wall contact after the last compute(), N.
   std::vector<double> normal_forces() const;
+  /// Bytes held by the per-(element, wall) arrays (capacities), for the memory audit.
+  std::size_t memory_bytes() const {
+    return state_.capacity() * sizeof(PairState) + touching_.capacity() +
+           (normal_force_.capacity() + stiffness_.capacity()) * sizeof(double) +
+           force_on_wall_.capacity() * sizeof(Vec3);
+  }
 
  private:
   std::size_t walls_ = 0;

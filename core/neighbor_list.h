@@ -48,6 +48,22 @@ class NeighborList {
   const std::vector<std::uint32_t>& slots() const { return element_slots_; }
   std::uint64_t builds() const { return builds_; }
   double skin() const { return skin_; }
+  /// Bytes held by the list and its build scratch (vector capacities), for the memory audit.
+  std::size_t memory_bytes() const {
+    std::size_t bytes = pairs_.capacity() * sizeof(ElementPair) +
+                        element_slot_offsets_.capacity() * sizeof(std::size_t) +
+                        element_slots_.capacity() * sizeof(std::uint32_t) +
+                        (end_a_.capacity() + end_b_.capacity()) * sizeof(Vec3) +
+                        (cell_of_.capacity() + cell_start_.capacity() + cell_elements_.capacity() +
+                         fill_.capacity() + excl_.capacity()) *
+                            sizeof(std::uint32_t) +
+                        slot_fill_.capacity() * sizeof(std::size_t);
+    for (const auto& v : thread_pairs_)
+      bytes += v.capacity() * sizeof(ElementPair);
+    for (const auto& v : thread_found_)
+      bytes += v.capacity() * sizeof(std::uint32_t);
+    return bytes;
+  }
 
  private:
   std::vector<ElementPair> pairs_;
