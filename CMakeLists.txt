@@ -34,7 +34,11 @@ if(FIBERDEM_SANITIZE)
   target_link_options(fiberdem_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(FIBERDEM_NATIVE)
-  target_compile_options(fiberdem_options INTERFACE -march=native)
+  # On AVX-512 machines GCC 12 warns "'__Y' may be used uninitialized" inside its own
+  # avx512fintrin.h (_mm512_undefined_pd, reached through Eigen's AVX-512 reductions): a
+  # false positive in a system header that -Werror would turn into a failed build. Kept a
+  # warning, not an error, for this option only.
+  target_compile_options(fiberdem_options INTERFACE -march=native -Wno-error=maybe-uninitialized)
 endif()
 target_include_directories(fiberdem_options INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fiberdem_options INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)

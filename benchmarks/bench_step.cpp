@@ -374,8 +374,10 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   const double other = slots * (16 + 1 + 1) + n * (sizeof(Vec3) + 4);
   const double list = static_cast<double>(sim.neighbors().memory_bytes());
   const double walls = static_cast<double>(sim.wall_contacts().memory_bytes());
-  std::printf("\nmemory of case %s: %.0f elements, %.2f listed pairs per element\n\n", name.c_str(),
-              n, slots / n);
+  std::printf(
+      "\nmemory of case %s: %.0f elements, %.2f listed pairs per element, pair arrays sized for "
+      "%.2f (capacity)\n\n",
+      name.c_str(), n, static_cast<double>(sim.neighbors().pairs().size()) / n, slots / n);
   std::printf("| array | B/element |\n|---|---|\n");
   const std::pair<const char*, double> rows[] = {
       {"element store (17 arrays)", store},
@@ -500,8 +502,9 @@ int main(int argc, char** argv) {
   std::printf(
       "\npeak RSS of one 1-thread run per case in its own process, above the loaded cache:\n");
   for (const std::string& name : split(cases)) {
-    const std::string cmd = "/proc/self/exe --rss-case " + name + " --cache '" + cache +
-                            "' --warmup " + std::to_string(warmup) + " --steps " +
+    const std::string cmd = std::filesystem::read_symlink("/proc/self/exe").string() +
+                            " --rss-case " + name + " --cache '" + cache + "' --warmup " +
+                            std::to_string(warmup) + " --steps " +
                             std::to_string(steps > 0 ? steps : 20);
     FILE* child = popen(cmd.c_str(), "r");
     double per_element = -1.0;
