@@ -128,7 +128,11 @@ void NeighborList::build(const ElementStore& s, double skin) {
   // the thread buffers in thread order gives pairs sorted by i on any thread count.
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<ElementPair>& mine = thread_pairs_[static_cast<std::size_t>(omp_get_thread_num())];
+    // Thread 0's block comes first: it writes into the list itself (no copy of it is kept
+    // in a scratch buffer; on one thread there is no scratch at all).
+    const int tid = omp_get_thread_num();
+    std::vector<ElementPair>& mine =
+        tid == 0 ? pairs_ : thread_pairs_[static_cast<std::size_t>(tid)];
     mine.clear();
     std::vector<std::uint32_t>& found =
         thread_found_[static_cast<std::size_t>(omp_get_thread_num())];
@@ -160,7 +164,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
         mine.push_back({static_cast<std::uint32_t>(i), j});
     }
   }
-  for (int t = 0; t < threads; ++t)
+  for (int t = 1; t < threads; ++t)
     pairs_.insert(pairs_.end(), thread_pairs_[t].begin(), thread_pairs_[t].end());
 
   // Per-element slot lists (CSR). Slots are visited in ascending order, so each element's

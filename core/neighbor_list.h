@@ -51,13 +51,13 @@ class NeighborList {
   /// Bytes held by the list and its build scratch (vector capacities), for the memory audit.
   std::size_t memory_bytes() const {
     std::size_t bytes = pairs_.capacity() * sizeof(ElementPair) +
-                        element_slot_offsets_.capacity() * sizeof(std::size_t) +
+                        element_slot_offsets_.capacity() * sizeof(std::uint32_t) +
                         element_slots_.capacity() * sizeof(std::uint32_t) +
                         (end_a_.capacity() + end_b_.capacity()) * sizeof(Vec3) +
                         (cell_of_.capacity() + cell_start_.capacity() + cell_elements_.capacity() +
                          fill_.capacity() + excl_.capacity()) *
                             sizeof(std::uint32_t) +
-                        slot_fill_.capacity() * sizeof(std::size_t);
+                        slot_fill_.capacity() * sizeof(std::uint32_t);
     for (const auto& v : thread_pairs_)
       bytes += v.capacity() * sizeof(ElementPair);
     for (const auto& v : thread_found_)
@@ -67,7 +67,7 @@ class NeighborList {
 
  private:
   std::vector<ElementPair> pairs_;
-  std::vector<std::size_t> element_slot_offsets_;
+  std::vector<std::uint32_t> element_slot_offsets_;  // 32 bits: slots are 32-bit too
   std::vector<std::uint32_t> element_slots_;
   std::vector<Vec3> end_a_, end_b_;  ///< axis ends at the last build
   double skin_ = 0.0;
@@ -76,8 +76,8 @@ class NeighborList {
   // Scratch reused across builds (no allocation once sizes settle).
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_elements_;
   std::vector<std::uint32_t> fill_, excl_;
-  std::vector<std::size_t> slot_fill_;
-  std::vector<std::vector<ElementPair>> thread_pairs_;
+  std::vector<std::uint32_t> slot_fill_;
+  std::vector<std::vector<ElementPair>> thread_pairs_;  // threads >= 1; thread 0 fills pairs_
   std::vector<std::vector<std::uint32_t>> thread_found_;
 };
 
