@@ -340,8 +340,7 @@ Sample time_run(const Cached& c, int threads, int warmup, int steps, double skin
 }
 
 // Bytes per element of every per-element, per-pair and per-bond array of a case (vector
-// capacities, after the warm-up), as a markdown table. The contact pass's private arrays
-// are sized from its public ones (same slot count) and the types declared in its header.
+// capacities, after the warm-up), as a markdown table.
 void memory_audit(const std::string& name, const Cached& c, int warmup) {
   ExperimentConfig cfg = base_config({"", 1.0, 1, 1, 0.1});
   cfg.numerics.impact_speed = c.impact_speed;
@@ -352,7 +351,7 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   const ElementStore& s = sim.elements();
   const BondStore& b = sim.bonds();
   const ContactPass& cp = sim.contacts();
-  const double slots = static_cast<double>(cp.geometry().capacity());
+  const double slots = static_cast<double>(cp.normal_force().capacity());
   auto cap = [](const auto& v) {
     return static_cast<double>(v.capacity() *
                                sizeof(typename std::decay_t<decltype(v)>::value_type));
@@ -365,13 +364,9 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   const double bonds = cap(b.active) + cap(b.params) + cap(b.rest_rotation) +
                        cap(b.force_on_lower) + cap(b.torque_on_lower) + cap(b.torque_on_upper) +
                        cap(b.axial_force) + cap(b.energy);
-  const double geometry = cap(cp.geometry());
-  const double forces = cap(cp.normal_force()) + 3.0 * cap(cp.force_on_first());
-  // history: state + touching + keys (2 x 8 B) + the remap scratch (pair of key, state);
-  // joint slots (4 x 4 B), swapped and active flags (1 B each), axis (24 B) and contact
-  // counts (4 B) per element.
-  const double history = slots * (sizeof(PairState) + 1 + 16);
-  const double other = slots * (16 + 1 + 1) + n * (sizeof(Vec3) + 4);
+  const double pass = static_cast<double>(cp.memory_bytes());
+  const double history = static_cast<double>(cp.history().memory_bytes());
+  const double joints = static_cast<double>(cp.joints().memory_bytes());
   const double list = static_cast<double>(sim.neighbors().memory_bytes());
   const double walls = static_cast<double>(sim.wall_contacts().memory_bytes());
   std::printf(
@@ -384,10 +379,9 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
       {"bond store (8 arrays)", bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
       {"wall contacts (per element x wall x end)", walls},
-      {"contact pass: ContactGeometry per slot", geometry},
-      {"contact pass: normal force, force, 2 torques per slot", forces},
-      {"contact pass: pair history (state, touching, keys)", history},
-      {"contact pass: joint slots, flags, axes, counts", other},
+      {"contact pass: per slot (force, point, normal force, flags, joint slots) and axes", pass},
+      {"contact pass: pair history (state, touching, keys, remap scratch)", history},
+      {"contact pass: joint terms (terms, keys, springs, forces, points, CSR)", joints},
   };
   double total = 0.0;
   for (const auto& [label, bytes] : rows) {

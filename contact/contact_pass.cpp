@@ -1,6 +1,7 @@
 #include "contact/contact_pass.h"
 
 #include <numeric>
+#include "core/memory_bytes.h"
 #include "core/parallel.h"
 
 namespace fiberdem {
@@ -92,6 +93,12 @@ ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const Neighbor
   const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
   const Vec3 axis_a = body_axis(s.orientation[a]), axis_b = body_axis(s.orientation[b]);
   return segment_segment(contact_capsule(s, axis_a, a), contact_capsule(s, axis_b, b));
+}
+
+std::size_t ContactPass::memory_bytes() const {
+  return capacity_bytes(joint_slots_) + capacity_bytes(swapped_) + capacity_bytes(active_) +
+         capacity_bytes(clamped_) + capacity_bytes(normal_force_) + capacity_bytes(force_first_) +
+         capacity_bytes(point_) + capacity_bytes(axis_) + capacity_bytes(contacts_per_element_);
 }
 
 std::size_t ContactPass::active_count() const {

@@ -65,6 +65,9 @@ class ContactPass {
   /// The joint terms of this step.
   const JointContacts& joints() const { return joints_; }
   std::size_t active_count() const;
+  /// Bytes held by the per-slot and per-element arrays (capacities), not counting the
+  /// history and the joint terms (history().memory_bytes(), joints().memory_bytes()).
+  std::size_t memory_bytes() const;
 
  private:
   void find_active(const ElementStore& store, const NeighborList& list);

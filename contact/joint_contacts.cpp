@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "contact/joint_neighbors.h"
+#include "core/memory_bytes.h"
 
 namespace fiberdem {
 
@@ -113,6 +114,13 @@ void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
 std::size_t JointContacts::touching_count() const {
   return static_cast<std::size_t>(
       std::accumulate(touching_.begin(), touching_.end(), std::size_t{0}));
+}
+
+std::size_t JointContacts::memory_bytes() const {
+  return capacity_bytes(terms_) + capacity_bytes(keys_) + capacity_bytes(state_) +
+         capacity_bytes(touching_) + capacity_bytes(force_i_) + capacity_bytes(point_) +
+         capacity_bytes(entry_offsets_) + capacity_bytes(entry_term_) +
+         capacity_bytes(entry_role_) + saved_.memory_bytes();
 }
 
 }  // namespace fiberdem

@@ -79,6 +79,8 @@ class JointContacts {
   /// Per term: the state of its spring after this step (stale where not touching).
   const std::vector<PairState>& state() const { return state_; }
   std::size_t touching_count() const;
+  /// Bytes held (capacities).
+  std::size_t memory_bytes() const;
 
  private:
   struct Motion {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/memory_bytes.h"
+
 namespace fiberdem {
 
 void SavedStates::save(const std::vector<PairKey>& keys, const std::vector<PairState>& state,
@@ -20,6 +22,15 @@ bool SavedStates::find(const PairKey& key, PairState& state) const {
   if (it == saved_.end() || !(it->first == key)) return false;
   state = it->second;
   return true;
+}
+
+std::size_t SavedStates::memory_bytes() const {
+  return capacity_bytes(saved_);
+}
+
+std::size_t PairHistory::memory_bytes() const {
+  return capacity_bytes(state) + capacity_bytes(touching) + capacity_bytes(keys_) +
+         saved_.memory_bytes();
 }
 
 void PairHistory::remap(const NeighborList& list, const ElementStore& s) {

@@ -35,6 +35,7 @@ class SavedStates {
             const std::vector<std::uint8_t>& touching);
   /// Sets state to the saved state of key and returns true, or returns false.
   bool find(const PairKey& key, PairState& state) const;
+  std::size_t memory_bytes() const;
 
  private:
   std::vector<std::pair<PairKey, PairState>> saved_;
@@ -52,6 +53,8 @@ class PairHistory {
 
   /// Number of pairs in contact.
   std::size_t touching_count() const;
+  /// Bytes held (capacities), the remap scratch included.
+  std::size_t memory_bytes() const;
 
  private:
   SavedStates saved_;          // scratch for remap

@@ -223,16 +223,20 @@ struct Chord {
 };
 
 // The common case, done in closed form: two cylinder sides crossing, the chord inside
-// both cylinders. Then x0 is on the common perpendicular, the depth along the chord is
-// even, g(lambda) = r_a + r_b - sqrt(rho_a^2 + sigma_a lambda^2) - sqrt(rho_b^2 + ...)
-// (rho = distance of x0 from each axis, sigma = sin^2 of the angle between m and the
-// axis), and the general search would find the same chord (its depth function is this
-// one wherever the feet on both axes stay inside the segments). Returns false when the
-// chord would leave a cylinder: the general path takes over.
+// both cylinders, or a sphere (an end sphere of a fiber: the joint sphere of
+// contact/joint_contacts.h, a single-element sphere) against a cylinder side. Then x0 is on the
+// common perpendicular, the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
+// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2 of
+// the angle between m and the axis), and the general search would find the same chord (its depth
+// function is this one wherever the feet on both axes stay inside the segments). Returns false when
+// the chord would leave a cylinder: the general path takes over.
 bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, double overlap,
                     const Vec3& m, double guess, Chord& chord) {
   const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
-  const double along_a = m.dot(a.axis), along_b = m.dot(b.axis);
+  // A sphere's distance grows as sqrt(rho^2 + lambda^2) along any chord normal to n
+  // (sigma = 1), and it has no foot that could leave a segment (along = 0).
+  const double along_a = a.half_length > 0.0 ? m.dot(a.axis) : 0.0;
+  const double along_b = b.half_length > 0.0 ? m.dot(b.axis) : 0.0;
   const double sigma_a = (1.0 - along_a) * (1.0 + along_a);
   const double sigma_b = (1.0 - along_b) * (1.0 + along_b);
   if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
@@ -440,7 +444,11 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
       // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_m).
       const double hertz_reach = k_m > 0.0 ? std::sqrt(2.0 * g.overlap / k_m) : 0.0;
       Chord chord;
-      if (g.pattern == ContactPattern::side_side && w_a == 0.0 && w_b == 0.0 && hertz_reach > 0.0 &&
+      // Each body a sphere or touched on its cylinder side (the foot inside its segment,
+      // no cap weight): the depth along the chord is sqrt-of-quadratic on both.
+      const bool side_a = a.half_length == 0.0 || (std::abs(ax.u) < a.half_length && w_a == 0.0);
+      const bool side_b = b.half_length == 0.0 || (std::abs(ax.w) < b.half_length && w_b == 0.0);
+      if (side_a && side_b && hertz_reach > 0.0 &&
           crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord)) {
         return chord;
       }
