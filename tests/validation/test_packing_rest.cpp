@@ -89,8 +89,8 @@ triaxial: {confining_pressure: 1.0e4, initial_solid_fraction: 0.1, compression_s
   report("rest: mean ufr over the second half of the hold", ufr_mean);
   report("rest: mean KE / (KE at the freeze * exp(-2 gamma t))",
          ke_mean / (ke0 * std::exp(-2.0 * gamma * hold)));
-  // Measured (seed 1): mean ratio 7.8e-7 over the second half of the hold, kinetic energy
-  // 1.3e-13 J, 1.2e-3 of exp(-2 gamma t) times its value at the freeze (the bond damping
+  // Measured (seed 1): mean ratio 1.0e-6 over the second half of the hold, kinetic energy
+  // 3.7e-13 J, 3.8e-3 of exp(-2 gamma t) times its value at the freeze (the bond damping
   // and the contacts' damping add to the global one). The limit cycle of the old rule held
   // the ratio at 0.015-0.083 in every packing tried. Bounds: a ratio of 1e-3 (the
   // preparation's own criteria ask for 0.05; three orders of magnitude above the measured,
