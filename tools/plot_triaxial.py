@@ -38,7 +38,9 @@ def config_value(config_text, section, key):
     return None
 
 
-def label_for(f):
+def label_for(f, by_file=False):
+    if by_file:
+        return os.path.splitext(os.path.basename(f.filename))[0]
     cfg = f.attrs["config"]
     ar = config_value(cfg, "fibers", "aspect_ratio")
     mu = config_value(cfg, "contact", "friction")
@@ -55,7 +57,7 @@ def pdf(values, bins=40):
     return centres[keep], hist[keep]
 
 
-def draw(files, out):
+def draw(files, out, by_file=False):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for path in files:
         with h5py.File(path, "r") as f:
@@ -65,7 +67,7 @@ def draw(files, out):
             ts = f["timeseries"]
             p = float(config_value(f.attrs["config"], "triaxial", "confining_pressure"))
             strain = ts["strain"][:]
-            label = label_for(f)
+            label = label_for(f, by_file)
             axes[0].plot(strain, (ts["stress_axial"][:] - p) / p, label=label)
             axes[1].plot(strain, ts["solid_fraction"][:], label=label)
             if "bond_forces" in f and len(f["bond_forces"]):
@@ -92,9 +94,11 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("results", nargs="+")
     p.add_argument("-o", "--output", default=None, help="figure (default: first result with .png)")
+    p.add_argument("--label-by-file", action="store_true",
+                   help="label curves by file name (runs that differ in rate or seed only)")
     a = p.parse_args()
     out = a.output or os.path.splitext(a.results[0])[0] + ".png"
-    code = draw(a.results, out)
+    code = draw(a.results, out, a.label_by_file)
     if code == 0:
         print(out)
     return code
