@@ -45,13 +45,12 @@ class ContactPass {
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
   /// Per slot, after compute(): reported contact (touching and not a joint duplicate), and
-  /// for every touching slot its own normal force (N), force on pairs()[k].i and contact
-  /// point (the slots that are apart are left as they were: writing them would cost as
-  /// much as a contact's law). The force on an element also has the joint terms (joints()).
+  /// for every touching slot its own normal force (N) and force on pairs()[k].i (the slots that are
+  /// apart are left as they were: writing them would cost as much as a contact's law). The force on
+  /// an element also has the joint terms (joints()).
   const std::vector<std::uint8_t>& active() const { return active_; }
   const std::vector<double>& normal_force() const { return normal_force_; }
   const std::vector<Vec3>& force_on_first() const { return force_first_; }
-  const std::vector<Vec3>& contact_point() const { return point_; }
   /// The geometry of slot k as compute() saw it (computed again: for measurements, which
   /// ask at sample times; the store must be as compute() left it). Body i is the element
   /// of lower stable id.

@@ -69,11 +69,11 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
   std::partial_sum(entry_offsets_.begin(), entry_offsets_.end(), entry_offsets_.begin());
   entry_term_.resize(entry_offsets_.back());
   entry_role_.resize(entry_offsets_.back());
-  std::vector<std::uint32_t> fill(entry_offsets_.begin(), entry_offsets_.end() - 1);
+  fill_.assign(entry_offsets_.begin(), entry_offsets_.end() - 1);
   for_each_entry([&](std::size_t e, std::size_t k, Role role) {
-    entry_term_[fill[e]] = static_cast<std::uint32_t>(k);
-    entry_role_[fill[e]] = role;
-    ++fill[e];
+    entry_term_[fill_[e]] = static_cast<std::uint32_t>(k);
+    entry_role_[fill_[e]] = role;
+    ++fill_[e];
   });
 }
 
@@ -120,7 +120,7 @@ std::size_t JointContacts::memory_bytes() const {
   return capacity_bytes(terms_) + capacity_bytes(keys_) + capacity_bytes(state_) +
          capacity_bytes(touching_) + capacity_bytes(force_i_) + capacity_bytes(point_) +
          capacity_bytes(entry_offsets_) + capacity_bytes(entry_term_) +
-         capacity_bytes(entry_role_) + saved_.memory_bytes();
+         capacity_bytes(entry_role_) + capacity_bytes(fill_) + saved_.memory_bytes();
 }
 
 }  // namespace fiberdem

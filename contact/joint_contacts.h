@@ -76,8 +76,6 @@ class JointContacts {
   const std::vector<JointTerm>& terms() const { return terms_; }
   /// Per term, after compute(): whether it touched this step.
   const std::vector<std::uint8_t>& touching() const { return touching_; }
-  /// Per term: the state of its spring after this step (stale where not touching).
-  const std::vector<PairState>& state() const { return state_; }
   std::size_t touching_count() const;
   /// Bytes held (capacities).
   std::size_t memory_bytes() const;
@@ -108,7 +106,8 @@ class JointContacts {
   std::vector<std::uint32_t> entry_offsets_;
   std::vector<std::uint32_t> entry_term_;
   std::vector<Role> entry_role_;
-  SavedStates saved_;  // scratch for the remap
+  SavedStates saved_;                // scratch for the remap
+  std::vector<std::uint32_t> fill_;  // scratch for the CSR
 };
 
 /// The joint sphere of elements e and e+1: centre (E1 + E2)/2, the mean radius.

@@ -304,6 +304,20 @@ AxisStep axis_step(const Capsule& a, const Capsule& b) {
 // Steps 2-4 from step 1.
 ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step);
 
+// Step 2, shared by the general path and the sphere shortcut (so they give the same bits):
+// the normal from P to Q (or by the fixed rule where the axes meet), overlap and touching.
+ContactGeometry normal_and_overlap(const Capsule& a, const Capsule& b, const Vec3& pq,
+                                   double distance, double radius_sum, const Vec3& axis_cross,
+                                   double sin2) {
+  ContactGeometry g;
+  g.normal = distance > kMeetingFraction * radius_sum
+                 ? Vec3(pq / distance)
+                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
+  g.overlap = radius_sum - distance;
+  g.touching = g.overlap > 0.0;
+  return g;
+}
+
 // segment_segment for two spheres (half lengths 0), the same arithmetic with what is
 // known in advance folded in: P and Q are the centres (s = t = 0, end_end), the cap
 // weights are 1 (a sphere is all cap), so the relative curvature is isotropic,
@@ -317,12 +331,7 @@ ContactGeometry sphere_sphere(const Capsule& a, const Capsule& b) {
   const double distance = pq.norm();
   const double radius_sum = a.radius + b.radius;
 
-  ContactGeometry g;
-  g.normal = distance > kMeetingFraction * radius_sum
-                 ? Vec3(pq / distance)
-                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
-  g.overlap = radius_sum - distance;
-  g.touching = g.overlap > 0.0;
+  ContactGeometry g = normal_and_overlap(a, b, pq, distance, radius_sum, axis_cross, sin2);
   g.s = 0.0;
   g.t = 0.0;
   g.pattern = ContactPattern::end_end;
@@ -419,12 +428,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
   const double distance = step.distance;
   const double radius_sum = step.radius_sum;
 
-  ContactGeometry g;
-  g.normal = distance > kMeetingFraction * radius_sum
-                 ? Vec3(pq / distance)
-                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
-  g.overlap = radius_sum - distance;
-  g.touching = g.overlap > 0.0;
+  ContactGeometry g = normal_and_overlap(a, b, pq, distance, radius_sum, axis_cross, sin2);
   g.s = a.half_length > 0.0 ? ax.u / a.half_length : 0.0;
   g.t = b.half_length > 0.0 ? ax.w / b.half_length : 0.0;
   g.pattern = pattern_of(a, ax.u, b, ax.w);
