@@ -1,7 +1,7 @@
 // Throughput of the full step (bonds, contacts, walls, integration) on dense, confined
 // packings, issue 4's benchmark:
 //   (a) the paper's case: 550 fibers of AR 25, 10 elements, d = 2.4 mm, at 10 kPa;
-//   (b) ten times that: the prepared packing (a) tiled 5 x 2 x 1 inside one box;
+//   (b) ten times that: the prepared packing (a) tiled 5 x 2 x 1 inside one box, prepared again;
 //   (c) 5000 spheres (N = 1, L = d) at 10 kPa.
 // A packing is prepared once with the project's own generator and servo walls (the
 // triaxial preparation: five servo walls at p, bottom fixed, global damping, until the wall
@@ -49,11 +49,12 @@ constexpr double kCompressionRate = 0.5;  // 1/s, the example config's strain ra
 // The benchmark's preparation (a benchmark needs a dense, confined, frictional packing at
 // p, not the quiet state a triaxial test starts from), chosen so that case (a) prepares in
 // minutes on one core:
-constexpr double kPrepDamping = 50.0;    // 1/s: 2.5x the paper configs' 20
-constexpr double kPrepTolerance = 0.05;  // wall stresses within 5 % of p (the driver: 2 %)
-constexpr double kPrepForceRatio = 0.1;  // unbalanced-force ratio (the driver: 0.05)
-constexpr int kPrepHoldChecks = 3;       // consecutive checks 100 steps apart (the driver: 10)
-constexpr double kPrepMaxTime = 2.0;     // s simulated; the packing is cached even if not at rest
+constexpr double kPrepDamping = 50.0;      // 1/s: 2.5x the paper configs' 20
+constexpr double kPrepTolerance = 0.05;    // wall stresses within 5 % of p (the driver: 2 %)
+constexpr double kPrepForceRatio = 0.1;    // unbalanced-force ratio (the driver: 0.05)
+constexpr int kPrepHoldChecks = 3;         // consecutive checks 100 steps apart (the driver: 10)
+constexpr double kPrepMaxTime = 2.0;       // s simulated; the packing is cached even if not at rest
+constexpr double kPrepTiledMaxTime = 0.1;  // s simulated, case (b): its tiles start prepared
 
 struct CaseSpec {
   std::string name;
@@ -217,24 +218,22 @@ Cached tile(const Cached& one, int nx, int ny, int nz) {
   return out;
 }
 
-// Generates and prepares a packing with the triaxial driver's own functions (servo walls at
-// p, bottom fixed, global damping), with the benchmark's criteria (kPrep*, above).
-Cached prepare(const CaseSpec& c) {
-  TriaxialStart start = triaxial_start(base_config(c));
-  const double side = start.box_side;
-  Simulation sim(start.config, std::move(start.setup));
+// Runs the triaxial preparation (five servo walls at p, bottom fixed, global damping) on sim
+// with the benchmark's criteria (kPrep*, above) and at most max_time simulated; returns the
+// prepared state.
+Cached settle(Simulation& sim, const std::string& name, double servo_max_speed, double max_time) {
   TriaxialBox box(sim.walls());
   const ServoParams servo =
-      servo_params(sim.config(), kPressure, start.servo_max_speed, sim.elements().mass[0]);
+      servo_params(sim.config(), kPressure, servo_max_speed, sim.elements().mass[0]);
   PreparationCriteria criteria = preparation_criteria(sim.config().triaxial, sim.time_step());
   criteria.damping = kPrepDamping;
   criteria.stress_tolerance = kPrepTolerance;
   criteria.force_ratio = kPrepForceRatio;
   criteria.hold_checks = kPrepHoldChecks;
-  criteria.max_steps = steps_for(kPrepMaxTime, sim.time_step());
+  criteria.max_steps = steps_for(max_time, sim.time_step());
   const double solid = solid_volume(sim.elements());
   const auto t0 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "preparing %s: %zu elements, dt %.3g s, phi %.3f\n", c.name.c_str(),
+  std::fprintf(stderr, "preparing %s: %zu elements, dt %.3g s, phi %.3f\n", name.c_str(),
                sim.elements().size(), sim.time_step(), solid / box.volume());
   const PreparationCheck last =
       prepare_triaxial(sim, box, servo, criteria, [&](const PreparationCheck& k) {
@@ -249,13 +248,30 @@ Cached prepare(const CaseSpec& c) {
       stderr,
       "prepared %s (%s) in %llu steps, %.0f s: phi %.4f, Z %.3f, stress err %.4f, ufr %.3g, "
       "walls [Pa] top %.4g x %.4g %.4g y %.4g %.4g\n",
-      c.name.c_str(), last.at_rest ? "at rest" : "NOT at rest: step budget spent",
+      name.c_str(), last.at_rest ? "at rest" : "NOT at rest: step budget spent",
       static_cast<unsigned long long>(sim.steps_done()),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       solid / box.volume(), coordination(sim), last.stress_error, last.unbalanced_force,
       box.stress(BoxWall::top), box.stress(BoxWall::x_min), box.stress(BoxWall::x_max),
       box.stress(BoxWall::y_min), box.stress(BoxWall::y_max));
-  return capture(sim, side);
+  return capture(sim, servo_max_speed);
+}
+
+// Generates a packing with the triaxial driver's own functions and prepares it (settle).
+Cached prepare(const CaseSpec& c) {
+  TriaxialStart start = triaxial_start(base_config(c));
+  Simulation sim(start.config, std::move(start.setup));
+  return settle(sim, c.name, start.servo_max_speed, kPrepMaxTime);
+}
+
+// (b): the tiles of (a) side by side are not at rest where they meet (elements pressed on a
+// wall now press on the next tile's), so the whole box is prepared again, as (a) was; a
+// shorter budget suffices since each tile starts prepared.
+Cached prepare_tiled(const Cached& tiled) {
+  ExperimentConfig cfg = base_config({"b", 1.0, 1, 1, 0.1});
+  cfg.numerics.impact_speed = tiled.impact_speed;
+  Simulation sim(cfg, setup_from(tiled));
+  return settle(sim, "b", tiled.impact_speed, kPrepTiledMaxTime);
 }
 
 Cached cached_packing(const std::string& name, const std::string& dir) {
@@ -264,7 +280,7 @@ Cached cached_packing(const std::string& name, const std::string& dir) {
   Cached c;
   if (load(path, c)) return c;
   if (name == "b") {
-    c = tile(cached_packing("a", dir), 5, 2, 1);
+    c = prepare_tiled(tile(cached_packing("a", dir), 5, 2, 1));
   } else if (name == "a") {
     c = prepare({"a", 25.0, 10, 550, 0.11});  // ~0.9 of the random-placement jamming fraction
   } else if (name == "c") {

@@ -6,10 +6,14 @@
 
 namespace fiberdem {
 
+void ContactPass::save_history(const ElementStore& s, const NeighborList& list) {
+  history_.save(list, s);
+  joints_.save(s);
+}
+
 void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   history_.remap(list, s);
-  joint_slots_ = joint_neighbor_slots(s, list);
-  joints_.on_rebuild(s, list, joint_slots_);
+  joints_.on_rebuild(s, list);
   const std::size_t n = list.pairs().size();
   swapped_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -38,14 +42,13 @@ void ContactPass::find_active(const ElementStore& s, const NeighborList& list) {
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     bool duplicate = false;
     if (touching[k]) {
-      // Joint slots are ordered {i lower, i upper, j lower, j upper} for pairs()[k].i/j.
       const std::size_t elems[2] = {pairs[k].i, pairs[k].j};
       for (int side = 0; side < 2 && !duplicate; ++side) {
         const std::size_t e = elems[side];
         for (int d = 0; d < 2 && !duplicate; ++d) {
           const int dir = d == 0 ? -1 : 1;
           if (!at_joint(static_cast<std::uint32_t>(k), side, e, dir)) continue;
-          const std::uint32_t m = joint_slots_[k][2 * side + d];
+          const std::uint32_t m = joint_neighbor_slot(s, list, e, dir, elems[1 - side]);
           if (m == kNoSlot || !touching[m]) continue;
           const std::size_t f = dir > 0 ? e + 1 : e - 1;
           const bool neighbour_at_joint = at_joint(m, side_of(m, f), f, -dir);
@@ -96,9 +99,9 @@ ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const Neighbor
 }
 
 std::size_t ContactPass::memory_bytes() const {
-  return capacity_bytes(joint_slots_) + capacity_bytes(swapped_) + capacity_bytes(active_) +
-         capacity_bytes(clamped_) + capacity_bytes(normal_force_) + capacity_bytes(force_first_) +
-         capacity_bytes(point_) + capacity_bytes(axis_) + capacity_bytes(contacts_per_element_);
+  return capacity_bytes(swapped_) + capacity_bytes(active_) + capacity_bytes(clamped_) +
+         capacity_bytes(normal_force_) + capacity_bytes(force_first_) + capacity_bytes(point_) +
+         capacity_bytes(axis_) + capacity_bytes(contacts_per_element_);
 }
 
 std::size_t ContactPass::active_count() const {

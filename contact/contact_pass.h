@@ -36,8 +36,11 @@ namespace fiberdem {
 
 class ContactPass {
  public:
-  /// After every neighbor-list build: carries the history to the new slots and rebuilds
-  /// the joint table and terms. Also call it once before the first compute().
+  /// Before every neighbor-list build, and before the store is reordered: saves the
+  /// history of the touching pairs and joint terms by the stable ids of their elements.
+  void save_history(const ElementStore& store, const NeighborList& list);
+  /// After every neighbor-list build: carries the saved history to the new slots and lists
+  /// the joint terms. Also call it (after save_history) once before the first compute().
   void on_rebuild(const ElementStore& store, const NeighborList& list);
 
   /// Evaluates all contacts and adds their forces and torques to store.force/torque.
@@ -74,7 +77,6 @@ class ContactPass {
 
   PairHistory history_;
   JointContacts joints_;
-  std::vector<std::array<std::uint32_t, 4>> joint_slots_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
   std::vector<std::uint8_t> active_;
   /// Per touching slot, where the closest axis points sit: kClampedBit(side, end) for

@@ -16,17 +16,19 @@ PairKey JointContacts::key(const ElementStore& s, const JointTerm& t) const {
   return PairKey{i, j};
 }
 
-void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
-                               const std::vector<std::array<std::uint32_t, 4>>& joint_slots) {
-  saved_.save(keys_, state_, touching_);
+void JointContacts::save(const ElementStore& s) {
+  saved_.save(state_, touching_, [&](std::size_t k) { return key(s, terms_[k]); });
+}
 
-  // Terms in slot order (a deterministic function of the list). Slot table entries:
-  // {i lower, i upper, j lower, j upper}.
+void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) {
+  // Terms in slot order (a deterministic function of the list): (J_i, j) when (i+1, j) is
+  // listed too, (J_j, i) when (i, j+1) is, and the two joints when (i+1, j+1) is as well.
   terms_.clear();
   const auto& pairs = list.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-    const bool joint_i = joint_slots[k][1] != kNoSlot, joint_j = joint_slots[k][3] != kNoSlot;
+    const bool joint_i = joint_neighbor_slot(s, list, i, +1, j) != kNoSlot;
+    const bool joint_j = joint_neighbor_slot(s, list, j, +1, i) != kNoSlot;
     if (joint_i) terms_.push_back({i, j, false});
     if (joint_j) terms_.push_back({j, i, false});
     if (joint_i && joint_j && pair_slot(list, i + 1, j + 1) != kNoSlot) {
@@ -40,15 +42,12 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list,
   }
 
   const std::size_t n = terms_.size();
-  keys_.resize(n);
   state_.assign(n, PairState{});
   touching_.assign(n, 0);
   force_i_.assign(n, Vec3::Zero());
   point_.assign(n, Vec3::Zero());
-  for (std::size_t k = 0; k < n; ++k) {
-    keys_[k] = key(s, terms_[k]);
-    touching_[k] = saved_.find(keys_[k], state_[k]) ? 1 : 0;
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    touching_[k] = saved_.find(key(s, terms_[k]), state_[k]) ? 1 : 0;
 
   // Per element, the terms acting on it (counting sort: ascending term within an element).
   entry_offsets_.assign(s.size() + 1, 0);
@@ -117,10 +116,10 @@ std::size_t JointContacts::touching_count() const {
 }
 
 std::size_t JointContacts::memory_bytes() const {
-  return capacity_bytes(terms_) + capacity_bytes(keys_) + capacity_bytes(state_) +
-         capacity_bytes(touching_) + capacity_bytes(force_i_) + capacity_bytes(point_) +
-         capacity_bytes(entry_offsets_) + capacity_bytes(entry_term_) +
-         capacity_bytes(entry_role_) + capacity_bytes(fill_) + saved_.memory_bytes();
+  return capacity_bytes(terms_) + capacity_bytes(state_) + capacity_bytes(touching_) +
+         capacity_bytes(force_i_) + capacity_bytes(point_) + capacity_bytes(entry_offsets_) +
+         capacity_bytes(entry_term_) + capacity_bytes(entry_role_) + capacity_bytes(fill_) +
+         saved_.memory_bytes();
 }
 
 }  // namespace fiberdem

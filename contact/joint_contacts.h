@@ -31,7 +31,8 @@
 //
 // Terms are listed at each neighbor-list rebuild from the pair slots: (J_e, p) where both
 // (e, p) and (e+1, p) are listed, (J_e, J_f) where all four pairs are. Their springs are
-// carried across rebuilds by a key of stable ids, like the pairs' (pair_history.h).
+// carried across rebuilds by a key of stable ids, like the pairs' (pair_history.h): saved
+// before the rebuild, found again after it.
 // Forces are summed per element in a fixed order (a CSR built at rebuild): bit-identical on
 // any number of threads.
 #pragma once
@@ -64,9 +65,11 @@ struct JointTerm {
 
 class JointContacts {
  public:
-  /// After every neighbor-list rebuild. joint_slots is joint_neighbor_slots(store, list).
-  void on_rebuild(const ElementStore& store, const NeighborList& list,
-                  const std::vector<std::array<std::uint32_t, 4>>& joint_slots);
+  /// Before a neighbor-list rebuild (and before the store is reordered): saves the springs
+  /// of the touching terms by key. `store` is the store the terms were listed on.
+  void save(const ElementStore& store);
+  /// After every neighbor-list rebuild: lists the terms and finds their saved springs.
+  void on_rebuild(const ElementStore& store, const NeighborList& list);
 
   /// Evaluates every term and adds the weighted forces and torques to store.force/torque.
   /// axis[e] = body_axis of element e (computed once per step by the caller).
@@ -89,7 +92,6 @@ class JointContacts {
   void gather(ElementStore& s, const std::vector<Vec3>& axis);
 
   std::vector<JointTerm> terms_;
-  std::vector<PairKey> keys_;
   std::vector<PairState> state_;
   std::vector<std::uint8_t> touching_;
   std::vector<Vec3> force_i_;  ///< weighted force on body i (the joint sphere), N
@@ -106,7 +108,7 @@ class JointContacts {
   std::vector<std::uint32_t> entry_offsets_;
   std::vector<std::uint32_t> entry_term_;
   std::vector<Role> entry_role_;
-  SavedStates saved_;                // scratch for the remap
+  SavedStates saved_;                // between save() and on_rebuild()
   std::vector<std::uint32_t> fill_;  // scratch for the CSR
 };
 

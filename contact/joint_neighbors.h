@@ -9,13 +9,10 @@
 // the same partner too, and either that element's closest point is inside it, or both are
 // clamped at the joint and k is the upper of the two (the lower one is reported).
 //
-// The slot table is built once per neighbor-list rebuild; per step the rule reads only
-// flat arrays, in a fixed order.
+// Per step the rule reads only flat arrays and the list, in a fixed order.
 #pragma once
 
-#include <array>
 #include <cstdint>
-#include <vector>
 
 #include "contact/capsule_shape.h"
 #include "core/element_store.h"
@@ -28,11 +25,12 @@ inline constexpr std::uint32_t kNoSlot = 0xffffffffu;
 /// Slot of the pair {a, b} in the list, or kNoSlot.
 std::uint32_t pair_slot(const NeighborList& list, std::size_t a, std::size_t b);
 
-/// For each pair slot (i, j): the slots of (i-1, j), (i+1, j), (i, j-1), (i, j+1) when the
-/// shifted element is bonded to the original one (same fiber, consecutive) and the pair is
-/// in the list; kNoSlot otherwise. Order: {i lower, i upper, j lower, j upper}.
-std::vector<std::array<std::uint32_t, 4>> joint_neighbor_slots(const ElementStore& store,
-                                                               const NeighborList& list);
+/// The slot of (e + dir, partner) (dir = -1 or +1) when element e + dir is bonded to e
+/// (same fiber, consecutive), is not the partner, and the pair is listed; else kNoSlot.
+/// A scan of e + dir's ~6 slots: called per touching slot at a joint, and per slot at a
+/// rebuild, so no table is kept (it was 16 bytes a slot).
+std::uint32_t joint_neighbor_slot(const ElementStore& store, const NeighborList& list,
+                                  std::size_t e, int dir, std::size_t partner);
 
 /// Whether element e is bonded to its lower (e-1) or upper (e+1) neighbour.
 inline bool bonded_below(const ElementStore& s, std::size_t e) {

@@ -7,11 +7,7 @@
 
 namespace fiberdem {
 
-void SavedStates::save(const std::vector<PairKey>& keys, const std::vector<PairState>& state,
-                       const std::vector<std::uint8_t>& touching) {
-  saved_.clear();
-  for (std::size_t k = 0; k < keys.size(); ++k)
-    if (touching[k]) saved_.emplace_back(keys[k], state[k]);
+void SavedStates::sort() {
   std::sort(saved_.begin(), saved_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
 }
@@ -29,20 +25,20 @@ std::size_t SavedStates::memory_bytes() const {
 }
 
 std::size_t PairHistory::memory_bytes() const {
-  return capacity_bytes(state) + capacity_bytes(touching) + capacity_bytes(keys_) +
-         saved_.memory_bytes();
+  return capacity_bytes(state) + capacity_bytes(touching) + saved_.memory_bytes();
+}
+
+void PairHistory::save(const NeighborList& list, const ElementStore& s) {
+  const auto& pairs = list.pairs();
+  saved_.save(state, touching, [&](std::size_t k) { return pair_key(s, pairs[k].i, pairs[k].j); });
 }
 
 void PairHistory::remap(const NeighborList& list, const ElementStore& s) {
-  saved_.save(keys_, state, touching);
   const auto& pairs = list.pairs();
-  keys_.resize(pairs.size());
   state.assign(pairs.size(), PairState{});
   touching.assign(pairs.size(), 0);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    keys_[k] = pair_key(s, pairs[k].i, pairs[k].j);
-    touching[k] = saved_.find(keys_[k], state[k]) ? 1 : 0;
-  }
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    touching[k] = saved_.find(pair_key(s, pairs[k].i, pairs[k].j), state[k]) ? 1 : 0;
 }
 
 std::size_t PairHistory::touching_count() const {

@@ -2,7 +2,9 @@
 // pair slots (LAMMPS fix neigh/history in spirit): the hot loop reads and writes slot k
 // directly, with no lookup. When the list is rebuilt, the states of the touching pairs are
 // carried to their new slots by the pair's key (the two stable element ids, lower first),
-// so history survives rebuilds and reorderings of the store.
+// so history survives rebuilds and reorderings of the store. The keys are not kept per
+// slot (16 bytes a slot): save() forms them from the old list and the store's ids just
+// before the rebuild (and before any reordering of the store), for the touching slots only.
 //
 // A PairState is stored in the frame of the pair as evaluated, with body i = the element
 // of lower id; the contact pass always evaluates pairs in that order.
@@ -31,20 +33,31 @@ struct PairKey {
 /// it (sorted once, binary search per new slot).
 class SavedStates {
  public:
-  void save(const std::vector<PairKey>& keys, const std::vector<PairState>& state,
-            const std::vector<std::uint8_t>& touching);
+  /// Saves state[k] under key_of(k) for every k < state.size() with touching[k].
+  template <class KeyOf>
+  void save(const std::vector<PairState>& state, const std::vector<std::uint8_t>& touching,
+            KeyOf key_of) {
+    saved_.clear();
+    for (std::size_t k = 0; k < state.size(); ++k)
+      if (touching[k]) saved_.emplace_back(key_of(k), state[k]);
+    sort();
+  }
   /// Sets state to the saved state of key and returns true, or returns false.
   bool find(const PairKey& key, PairState& state) const;
   std::size_t memory_bytes() const;
 
  private:
+  void sort();
   std::vector<std::pair<PairKey, PairState>> saved_;
 };
 
 class PairHistory {
  public:
-  /// Moves the history onto the slots of a freshly built list. `store` gives the ids of
-  /// the new list's elements (its ids are what the keys refer to).
+  /// Before a rebuild (and before the store is reordered): saves the touching states by
+  /// key. `list` is the list the slots belong to, `store` the store it was built on.
+  void save(const NeighborList& list, const ElementStore& store);
+  /// Moves the saved history onto the slots of a freshly built list. `store` gives the
+  /// ids of the new list's elements.
   void remap(const NeighborList& list, const ElementStore& store);
 
   /// Per slot, the state at the start of this step and whether the pair was in contact.
@@ -57,8 +70,7 @@ class PairHistory {
   std::size_t memory_bytes() const;
 
  private:
-  SavedStates saved_;          // scratch for remap
-  std::vector<PairKey> keys_;  // key of each current slot
+  SavedStates saved_;  // between save() and remap()
 };
 
 /// Key of the pair (a, b) of store elements.

@@ -174,7 +174,8 @@ void Simulation::reorder_fibers() {
   permute_in_place(bonds_.axial_force, order);
   permute_in_place(bonds_.energy, order);
   wall_contacts_.permute(order);
-  // Pair history is keyed by stable ids: the rebuild at the next force pass remaps it.
+  // Pair history was saved by stable ids (compute_forces); the rebuild that follows maps
+  // it onto the new list.
   neighbors_.invalidate();
   last_reorder_ = steps_;
   ++reorders_;
@@ -182,8 +183,13 @@ void Simulation::reorder_fibers() {
 
 void Simulation::compute_forces() {
   Clock::time_point t = Clock::now();
-  if (reorder_interval_ > 0 && steps_ - last_reorder_ >= reorder_interval_ &&
-      neighbors_.needs_rebuild(elements_)) {
+  // The list is rebuilt when some element has moved half the skin; the contact history is
+  // saved by stable ids first, while the old list still describes the store (the
+  // reordering below moves the elements the old slots point at).
+  const bool rebuild = neighbors_.needs_rebuild(elements_) || neighbors_.skin() != skin_;
+  if (rebuild) contacts_.save_history(elements_, neighbors_);
+  t = lap(t, times_.broad_phase);
+  if (rebuild && reorder_interval_ > 0 && steps_ - last_reorder_ >= reorder_interval_) {
     reorder_fibers();
     t = lap(t, times_.reorder);
   }
@@ -192,7 +198,8 @@ void Simulation::compute_forces() {
   t = lap(t, times_.body);
   compute_bonds(elements_, bonds_);
   t = lap(t, times_.bonds);
-  if (neighbors_.update(elements_, skin_)) {
+  if (rebuild) {
+    neighbors_.build(elements_, skin_);
     contacts_.on_rebuild(elements_, neighbors_);
     ++times_.rebuilds;
   }
