@@ -125,36 +125,36 @@ Cached capture(const Simulation& sim, double impact_speed) {
   return c;
 }
 
+// The arrays of a cache file in their order, for save and load alike (C is Cached or const
+// Cached); the walls are stored as their planes, the scalars as a pair.
+template <class C, class Planes, class Extra, class Visit>
+void for_each_array(C& c, Planes& planes, Extra& extra, Visit&& visit) {
+  visit(c.fiber_sizes);
+  visit(c.radius);
+  visit(c.half_length);
+  visit(c.x);
+  visit(c.v);
+  visit(c.w);
+  visit(c.q);
+  visit(planes);
+  visit(extra);
+}
+
 void save(const std::string& path, const Cached& c) {
   std::ofstream f(path, std::ios::binary);
-  put(f, c.fiber_sizes);
-  put(f, c.radius);
-  put(f, c.half_length);
-  put(f, c.x);
-  put(f, c.v);
-  put(f, c.w);
-  put(f, c.q);
   std::vector<Plane> planes;
   for (const Wall& w : c.walls)
     planes.push_back(w.plane);
-  put(f, planes);
-  put(f, std::vector<double>{c.density, c.impact_speed});
+  const std::vector<double> extra{c.density, c.impact_speed};
+  for_each_array(c, planes, extra, [&](const auto& v) { put(f, v); });
 }
 
 bool load(const std::string& path, Cached& c) {
   std::ifstream f(path, std::ios::binary);
   if (!f) return false;
-  get(f, c.fiber_sizes);
-  get(f, c.radius);
-  get(f, c.half_length);
-  get(f, c.x);
-  get(f, c.v);
-  get(f, c.w);
-  get(f, c.q);
   std::vector<Plane> planes;
-  get(f, planes);
   std::vector<double> extra;
-  get(f, extra);
+  for_each_array(c, planes, extra, [&](auto& v) { get(f, v); });
   if (!f || extra.size() != 2 || planes.size() != 6) return false;
   c.walls.assign(6, Wall{});
   for (int k = 0; k < 6; ++k)
