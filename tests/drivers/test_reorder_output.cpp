@@ -13,6 +13,7 @@
 #include "io/config_parser.h"
 #include "io/h5_file.h"
 #include "io/result_writer.h"
+#include "tests/drivers/crossed_pile.h"
 #include "tests/test_support.h"
 
 using namespace fiberdem;
@@ -23,32 +24,19 @@ namespace {
 // Three layers of crossed fibers of 6 elements falling onto a floor, listed so that the
 // Morton order of their centroids differs from the listing (rows alternate in y).
 std::string scene_text() {
-  std::string s = R"(experiment: scene
+  const std::string top = R"(experiment: scene
 name: reorder_output
 duration: 0.002
 gravity: [0, 0, -9.81]
 material: {bond_damping: 0.2, restitution: 0.6}
 contact: {friction: 0.8, wall_friction: 0.4}
 numerics: {neighbor_skin: 2.0e-6}
-scene:
-  walls:
-    - {point: [0, 0, 0], normal: [0, 0, 1]}
-  fibers:
 )";
-  const double d = 2.4e-3, length = 0.03, gap = 2.6e-3;
-  for (int layer = 0; layer < 3; ++layer) {
-    const double z = 1.25e-3 + layer * 0.97 * d;
-    for (int k = 0; k < 10; ++k) {
-      const double u = (k % 2 ? 9 - k : k) * gap;
-      const bool along_x = layer % 2 == 0;
-      s += fmt::format(
-          "    - {{start: [{}, {}, {}], end: [{}, {}, {}], diameter: {}, elements: 6,\n"
-          "       velocity: [0.01, 0, -0.02], angular_velocity: [{}, 0.5, 0]}}\n",
-          along_x ? 0.0 : u, along_x ? u : 0.0, z, along_x ? length : u, along_x ? u : length,
-          z + 1e-4 * (k % 3), d, 1.0 * (k % 4));
-    }
-  }
-  return s;
+  return test::crossed_pile_yaml(top, 3, 10, 6, 0.03, [](int, int k) {
+    return test::PileFiber{
+        static_cast<double>(k % 2 ? 9 - k : k), 1e-4 * (k % 3),
+        fmt::format("velocity: [0.01, 0, -0.02], angular_velocity: [{}, 0.5, 0]", 1.0 * (k % 4))};
+  });
 }
 
 struct Written {

@@ -11,6 +11,7 @@
 #include "drivers/simulation.h"
 #include "io/config_parser.h"
 #include "io/h5_file.h"
+#include "tests/drivers/crossed_pile.h"
 #include "tests/test_support.h"
 
 using namespace fiberdem;
@@ -26,7 +27,7 @@ namespace {
 // skin makes the list rebuild every few tens of steps, so the run drivers' reorderings
 // (every kRunReorderInterval steps, at a rebuild) happen during the run.
 std::string scene_text() {
-  std::string s = R"(experiment: scene
+  const std::string top = R"(experiment: scene
 name: threads
 duration: 0.004
 gravity: [0, 0, -9.81]
@@ -35,28 +36,15 @@ material: {bond_damping: 0.2, restitution: 0.6}
 contact: {friction: 0.8, wall_friction: 0.4}
 output: {sample_time: 1.0e-3}
 numerics: {neighbor_skin: 2.0e-6}
-scene:
-  walls:
-    - {point: [0, 0, 0], normal: [0, 0, 1]}
-  fibers:
 )";
-  const double d = 2.4e-3, length = 0.06, gap = 2.6e-3;
-  for (int layer = 0; layer < 5; ++layer) {
-    const double z = 1.25e-3 + layer * 0.97 * d;
-    for (int k = 0; k < 20; ++k) {
-      const double u = k * gap, tilt = 1e-4 * ((k * 7 + layer * 3) % 5 - 2);
-      const bool along_x = layer % 2 == 0;
-      const double x0 = along_x ? 0.0 : u, y0 = along_x ? u : 0.0;
-      const double x1 = along_x ? length : u, y1 = along_x ? u : length;
-      s += fmt::format(
-          "    - {{start: [{}, {}, {}], end: [{}, {}, {}], diameter: {}, elements: 12,\n"
-          "       velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"
-          "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
-          "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]}}\n",
-          x0, y0, z, x1, y1, z + tilt, d, -0.02 * (k % 3), 2.0 * (k % 4));
-    }
-  }
-  return s;
+  return test::crossed_pile_yaml(top, 5, 20, 12, 0.06, [](int layer, int k) {
+    return test::PileFiber{
+        static_cast<double>(k), 1e-4 * ((k * 7 + layer * 3) % 5 - 2),
+        fmt::format("velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"
+                    "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
+                    "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]",
+                    -0.02 * (k % 3), 2.0 * (k % 4))};
+  });
 }
 
 void compare_group(const h5::File& a, const h5::File& b, const std::string& group, int& compared) {
