@@ -36,6 +36,28 @@ namespace {
 constexpr double kDiameter = 1e-3;
 constexpr double kRadius = 0.5 * kDiameter;
 constexpr double kElementAxis = 2.4 * kDiameter;
+constexpr int kFiberElements = 6;
+constexpr double kPress = 1e-3, kPush = 2e-6, kSpeed = 0.1;  // N, N, m/s
+constexpr double kFriction = 0.5;
+
+// The scene of the header comment, run for `duration` seconds.
+std::string rolling_scene(double duration) {
+  SceneMaterial m;
+  ContactSceneSettings c;
+  c.restitution = 0.5;
+  c.friction = kFriction;
+  c.duration = duration;
+  const double length = kFiberElements * kElementAxis + kDiameter;
+  const Vec3 centre(kRadius + kElementAxis + 0.6e-3, 0.0, kDiameter + 1e-7);
+  const Vec3 half(0.5 * kDiameter, 0, 0);
+  return contact_scene_header(m, c) + "  fibers:\n" +
+         fiber_entry(Vec3::Zero(), Vec3(length, 0, 0), kDiameter, kFiberElements, Vec3::Zero(),
+                     Vec3::Zero(), "      fixed: [0, 1, 2, 3, 4, 5]\n") +
+         fiber_entry(centre - half, centre + half, kDiameter, 1, Vec3(kSpeed, 0, 0),
+                     Vec3(0, kSpeed / kRadius, 0),
+                     "      forces:\n        - {element: 0, force: " +
+                         yaml(Vec3(kPush, 0, -kPress)) + "}\n");
+}
 
 struct StepRecord {
   int counted = 0;            ///< reported contacts on the sphere
@@ -49,29 +71,15 @@ struct StepRecord {
 TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact and no jump",
           "[validation][contact][joint]") {
   SingleThread one_thread;
-  SceneMaterial m;
-  ContactSceneSettings c;
-  c.restitution = 0.5;
-  c.friction = 0.5;
-  c.duration = 0.045;
-  const int n = 6;
-  const double length = n * kElementAxis + kDiameter;
-  const double press = 1e-3, push = 2e-6, v0 = 0.1;
-  const Vec3 centre(kRadius + kElementAxis + 0.6e-3, 0.0, kDiameter + 1e-7);
-  const Vec3 half(0.5 * kDiameter, 0, 0);
-  const std::string text =
-      contact_scene_header(m, c) + "  fibers:\n" +
-      fiber_entry(Vec3::Zero(), Vec3(length, 0, 0), kDiameter, n, Vec3::Zero(), Vec3::Zero(),
-                  "      fixed: [0, 1, 2, 3, 4, 5]\n") +
-      fiber_entry(
-          centre - half, centre + half, kDiameter, 1, Vec3(v0, 0, 0), Vec3(0, v0 / kRadius, 0),
-          "      forces:\n        - {element: 0, force: " + yaml(Vec3(push, 0, -press)) + "}\n");
-  Simulation sim(parse_experiment(text, "rolling.yaml"));
+  const double duration = 0.045;
+  Simulation sim(parse_experiment(rolling_scene(duration), "rolling.yaml"));
+  const int n = kFiberElements;
+  const double press = kPress, push = kPush;
   const std::size_t sphere = n;
   const double f_static = 2.0 / 7.0 * push;
 
   std::vector<StepRecord> steps;
-  const std::uint64_t count = steps_for(c.duration, sim.time_step());
+  const std::uint64_t count = steps_for(duration, sim.time_step());
   for (std::uint64_t k = 0; k < count; ++k) {
     sim.step();
     const ElementStore& s = sim.elements();
@@ -108,7 +116,7 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
     // is exactly symmetric in y).
     const double tangential = std::abs(r.force.x());
     max_tangential = std::max(max_tangential, tangential);
-    CHECK(tangential < c.friction * normal);
+    CHECK(tangential < kFriction * normal);
     CHECK(r.y == 0.0);
     const double step = (r.force - steps[k - 1].force).norm();
     worst_force_step = std::max(worst_force_step, step / press);
@@ -133,7 +141,7 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
   }
   report("rolling sphere: max |F_n / F_p - 1|", worst_normal);
   report("rolling sphere: max |F_t| / (2/7 F_x)", max_tangential / f_static);
-  report("rolling sphere: max |F_t| / (mu F_p)", max_tangential / (c.friction * press));
+  report("rolling sphere: max |F_t| / (mu F_p)", max_tangential / (kFriction * press));
   report("rolling sphere: largest step of the contact force / F_p", worst_force_step);
   // The net force is continuous everywhere: its largest change in one step, measured
   // 5.1e-3 F_p (the force varies fastest near a joint, where the geometry does), is bounded
@@ -155,37 +163,22 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
 TEST_CASE("the friction on a sphere rolling over a joint stays far below the Coulomb limit",
           "[validation][contact][joint]") {
   SingleThread one_thread;
-  SceneMaterial m;
-  ContactSceneSettings c;
-  c.restitution = 0.5;
-  c.friction = 0.5;
-  c.duration = 0.02;  // over the first joint
-  const int n = 6;
-  const double length = n * kElementAxis + kDiameter;
-  const double press = 1e-3, push = 2e-6, v0 = 0.1;
-  const Vec3 centre(kRadius + kElementAxis + 0.6e-3, 0.0, kDiameter + 1e-7);
-  const Vec3 half(0.5 * kDiameter, 0, 0);
-  const std::string text =
-      contact_scene_header(m, c) + "  fibers:\n" +
-      fiber_entry(Vec3::Zero(), Vec3(length, 0, 0), kDiameter, n, Vec3::Zero(), Vec3::Zero(),
-                  "      fixed: [0, 1, 2, 3, 4, 5]\n") +
-      fiber_entry(
-          centre - half, centre + half, kDiameter, 1, Vec3(v0, 0, 0), Vec3(0, v0 / kRadius, 0),
-          "      forces:\n        - {element: 0, force: " + yaml(Vec3(push, 0, -press)) + "}\n");
-  Simulation sim(parse_experiment(text, "rolling.yaml"));
+  const double duration = 0.02;  // over the first joint
+  Simulation sim(parse_experiment(rolling_scene(duration), "rolling.yaml"));
+  const double press = kPress, push = kPush;
   const double f_static = 2.0 / 7.0 * push;
   sim.advance(0.005);  // settled (see above)
   double worst = 0.0, largest = 0.0;
-  while (sim.time() < c.duration) {
+  while (sim.time() < duration) {
     sim.step();
     const ElementStore& s = sim.elements();
-    const double f = -(s.force[n] - s.external_force[n]).x();
+    const double f = -(s.force[kFiberElements] - s.external_force[kFiberElements]).x();
     worst = std::max(worst, std::abs(f / f_static - 1.0));
     largest = std::max(largest, std::abs(f));
   }
   report("rolling sphere over a joint: max |F_t/(2/7 F_x) - 1|", worst);
-  report("rolling sphere over a joint: max |F_t| / (mu F_p)", largest / (c.friction * press));
+  report("rolling sphere over a joint: max |F_t| / (mu F_p)", largest / (kFriction * press));
   // About twice the measured 2.4 %: the contact-point shift of the limitation above would
   // have to double to fail it.
-  CHECK(largest < 0.05 * c.friction * press);
+  CHECK(largest < 0.05 * kFriction * press);
 }
