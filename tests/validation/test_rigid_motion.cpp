@@ -38,6 +38,23 @@ BondLoads bond_loads(const Simulation& sim) {
   return m;
 }
 
+// Runs sim for duration, reporting the steps and the largest bond loads met (label: the
+// report's prefix); returns those loads.
+BondLoads worst_bond_loads(Simulation& sim, double duration, const std::string& label) {
+  BondLoads worst;
+  const std::uint64_t steps = steps_for(duration, sim.time_step());
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sim.step();
+    const BondLoads l = bond_loads(sim);
+    worst.force = std::max(worst.force, l.force);
+    worst.torque = std::max(worst.torque, l.torque);
+  }
+  report(label + ": steps", static_cast<double>(steps));
+  report(label + ": max |F|/(k_n l_b)", worst.force);
+  report(label + ": max |T|/(k_n l_b^2)", worst.torque);
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("a straight fiber translating and spinning about its axis stays stress-free",
@@ -59,17 +76,7 @@ TEST_CASE("a straight fiber translating and spinning about its axis stays stress
       "\n      angular_velocity: " + yaml(spin * axis) + "\n";
   Simulation sim(parse_experiment(text, "spin.yaml"));
   const ElementStore initial = sim.elements();
-  BondLoads worst;
-  const std::uint64_t steps = steps_for(duration, sim.time_step());
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    sim.step();
-    const BondLoads l = bond_loads(sim);
-    worst.force = std::max(worst.force, l.force);
-    worst.torque = std::max(worst.torque, l.torque);
-  }
-  report("rigid spin+translation: steps", static_cast<double>(steps));
-  report("rigid spin+translation: max |F|/(k_n l_b)", worst.force);
-  report("rigid spin+translation: max |T|/(k_n l_b^2)", worst.torque);
+  const BondLoads worst = worst_bond_loads(sim, duration, "rigid spin+translation");
   // Zero but for round-off: coordinates of ~0.05 m carry eps |x| ~ 1e-17 m per step, a
   // random walk over ~1e4 steps to ~1e-15 m = 3e-13 l_b; orientations carry ~1e-16 rad per
   // step. Measured 3e-15 and 6e-16. 1e-12 is 300x that; a genuine rigid-motion error (a
@@ -114,17 +121,7 @@ TEST_CASE("a curved as_given fiber moved rigidly stays stress-free", "[validatio
   Simulation sim(parse_experiment(text, "as_given.yaml"));
   const BondLoads start = bond_loads(sim);
   report("rigid as_given: initial max |F|/(k_n l_b)", start.force);
-  BondLoads worst;
-  const std::uint64_t steps = steps_for(duration, sim.time_step());
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    sim.step();
-    const BondLoads l = bond_loads(sim);
-    worst.force = std::max(worst.force, l.force);
-    worst.torque = std::max(worst.torque, l.torque);
-  }
-  report("rigid as_given: steps", static_cast<double>(steps));
-  report("rigid as_given: max |F|/(k_n l_b)", worst.force);
-  report("rigid as_given: max |T|/(k_n l_b^2)", worst.torque);
+  const BondLoads worst = worst_bond_loads(sim, duration, "rigid as_given");
   // Same round-off argument as for the spinning fiber (measured 1.2e-14 and 3e-15).
   CHECK(worst.force < 1e-12);
   CHECK(worst.torque < 1e-12);
