@@ -28,8 +28,12 @@ inline CapsuleMass capsule_mass(double density, double radius, double axis_lengt
   const double r = radius, lc = axis_length;
   const double mc = density * pi * r * r * lc;
   const double ms = density * 4.0 / 3.0 * pi * r * r * r;
+  // A sphere: both moments from one expression, so that they are equal to the bit and the
+  // integrator takes its isotropic path (core/integrator.cpp).
+  if (lc == 0.0) return {ms, 0.4 * ms * r * r, 0.4 * ms * r * r};
   return {mc + ms, mc * r * r / 2.0 + 0.4 * ms * r * r,
-          mc * (lc * lc / 12.0 + r * r / 4.0) + ms * (0.4 * r * r + lc * lc / 4.0 + 3.0 * lc * r / 8.0)};
+          mc * (lc * lc / 12.0 + r * r / 4.0) +
+              ms * (0.4 * r * r + lc * lc / 4.0 + 3.0 * lc * r / 8.0)};
 }
 
 /// Solid volume of a straight fiber of n elements sharing their joint spheres:

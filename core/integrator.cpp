@@ -22,8 +22,12 @@ void kick(ElementStore& s, double h) {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
     s.velocity[i] += (h / s.mass[i]) * s.force[i];
-    const Vec3 a = body_axis(s.orientation[i]);
     const double ia = s.inertia_axial[i], it = s.inertia_transverse[i];
+    if (ia == it) {  // isotropic (a sphere): w = L/I, no axis needed; the same bits
+      s.angular_velocity[i] += (h * s.torque[i]) / it;
+      continue;
+    }
+    const Vec3 a = body_axis(s.orientation[i]);
     // w += I_lab^-1 (h T): the same as L += h T, w = I_lab^-1 L, but without the round trip
     // w -> L -> w, whose rounded constants (1/I_a - 1/I_t vs I_a - I_t) bias the axial
     // component by a fixed few ulps per step (a steady 3e-15/step energy drift when T = 0).
@@ -40,8 +44,16 @@ void drift(ElementStore& s, double dt) {
     const Vec3& w = s.angular_velocity[i];
     if (w.squaredNorm() == 0.0) continue;
     const Quat& q = s.orientation[i];
-    const Vec3 a = body_axis(q);
     const double ia = s.inertia_axial[i], it = s.inertia_transverse[i];
+    if (ia == it) {
+      // Isotropic: L = I w is fixed in space and the body turns about it at |w|; the general
+      // path below with its zero spin term, without the axis and the identity rotation.
+      const Quat precession = quat_from_rotation_vector((dt / it) * (it * w));
+      s.orientation[i] = (precession * q).normalized();
+      s.angular_velocity[i] = precession * w;
+      continue;
+    }
+    const Vec3 a = body_axis(q);
     const Vec3 l = momentum_from_angular_velocity(a, w, ia, it);
     // Spin about the body axis, then rigid precession of the whole body about L.
     const Quat spin = quat_from_rotation_vector(((1.0 / ia - 1.0 / it) * a.dot(l) * dt) * a);
