@@ -387,14 +387,15 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   const double walls = static_cast<double>(sim.wall_contacts().memory_bytes());
   std::printf(
       "\nmemory of case %s: %.0f elements, %.2f listed pairs per element, pair arrays sized for "
-      "%.2f (capacity)\n\n",
-      name.c_str(), n, static_cast<double>(sim.neighbors().pairs().size()) / n, slots / n);
+      "%.2f (capacity), %.3f touching wall contacts (element ends) per element\n\n",
+      name.c_str(), n, static_cast<double>(sim.neighbors().pairs().size()) / n, slots / n,
+      static_cast<double>(sim.wall_contacts().active_count()) / n);
   std::printf("| array | B/element |\n|---|---|\n");
   const std::pair<const char*, double> rows[] = {
       {"element store (17 arrays)", store},
       {"bond store (8 arrays)", bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
-      {"wall contacts (per element x wall x end)", walls},
+      {"wall contacts (CSR offsets, list of touching ends, thread buffers)", walls},
       {"contact pass: per slot (force, point, normal force, flags, joint slots) and axes", pass},
       {"contact pass: pair history (state, touching, keys, remap scratch)", history},
       {"contact pass: joint terms (terms, keys, springs, forces, points, CSR)", joints},

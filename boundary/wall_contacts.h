@@ -5,11 +5,25 @@
 // springs and one end lifting off does not disturb the other. When both ends touch, each
 // contact damps against its stiffness share of the element's mass (end_mass_shares below).
 //
-// Parallel over elements; each element sums its wall contacts in wall order, and each
-// wall's total force is the sum over elements in element order (serial), so the results
-// do not depend on the thread count.
+// Storage is sparse: only touching (element, wall, end) contacts are kept, in one list
+// sorted by (element, wall, end) with a per-element CSR offset into it. In a box only the
+// elements next to a wall touch one, so a dense (element x wall x end) table was mostly
+// zeros (636 B/element for six walls); the list costs 4 B/element plus one record per
+// touching end.
+//
+// Parallel over elements in contiguous chunks, one per thread in ascending order. Each
+// element reads its old contacts from its own CSR range (no search) and appends its new
+// ones to its thread's buffer; after a barrier the buffers are copied back into the list
+// in thread order, which is element order on any thread count. Each element sums its wall
+// contacts in wall order, and each wall's total force is the sum over elements in element
+// order (serial, over the new list), so the results do not depend on the thread count.
+// The list and the buffers keep their capacity from step to step: the step loop allocates
+// only when the number of wall contacts exceeds that of every earlier step.
 #pragma once
 
+#include <omp.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -23,9 +37,21 @@
 
 namespace fiberdem {
 
+/// One touching (element, wall, end) contact and what it carried out of the last pass.
+/// Plain data (no Eigen members) so that the list is copied as raw memory.
+struct WallContact {
+  PairState state;                  ///< tangential spring, carried to the next step
+  std::array<double, 3> on_wall{};  ///< force of this element on this wall (both ends), N
+  double normal_force = 0.0;        ///< f_n, N
+  double stiffness = 0.0;           ///< S_n, N/m
+  std::uint32_t element = 0;        ///< index in the store
+  std::uint16_t wall = 0;           ///< index in the wall list
+  std::uint8_t end = 0;             ///< axis end, 0 or 1
+};
+
 class WallContacts {
  public:
-  /// Sizes the history for the store and walls (keeps nothing: call once at set-up and
+  /// Sizes the offsets for the store and walls (keeps no contact: call once at set-up and
   /// whenever the element count or wall count changes).
   void reset(std::size_t elements, std::size_t walls);
 
@@ -38,23 +64,27 @@ class WallContacts {
   void permute(const std::vector<std::uint32_t>& order);
 
   /// Touching (element, wall, end) contacts after the last compute().
-  std::size_t active_count() const;
-  /// Normal force of every touching wall contact after the last compute(), N.
+  std::size_t active_count() const { return contacts_.size(); }
+  /// The touching contacts after the last compute(), sorted by (element, wall, end).
+  const std::vector<WallContact>& contacts() const { return contacts_; }
+  /// Normal force of every touching wall contact after the last compute(), N, in
+  /// (element, wall, end) order.
   std::vector<double> normal_forces() const;
-  /// Bytes held by the per-(element, wall) arrays (capacities), for the memory audit.
-  std::size_t memory_bytes() const {
-    return state_.capacity() * sizeof(PairState) + touching_.capacity() +
-           (normal_force_.capacity() + stiffness_.capacity()) * sizeof(double) +
-           force_on_wall_.capacity() * sizeof(Vec3);
-  }
+  /// Bytes held by the offsets, the list and the per-thread buffers (capacities), for the
+  /// memory audit.
+  std::size_t memory_bytes() const;
 
  private:
   std::size_t walls_ = 0;
-  // Indexed [(element * walls + wall) * 2 + end].
-  std::vector<PairState> state_;
-  std::vector<std::uint8_t> touching_;
-  std::vector<double> normal_force_, stiffness_;
-  std::vector<Vec3> force_on_wall_;  // [(element * walls + wall)]
+  std::vector<std::uint32_t> offsets_;  // element e's contacts: [offsets_[e], offsets_[e+1])
+  std::vector<WallContact> contacts_;   // sorted by (element, wall, end)
+  // New contacts of each thread's chunk; one cache line per header, as each thread
+  // appends to its own.
+  struct alignas(64) Buffer {
+    std::vector<WallContact> contacts;
+  };
+  std::vector<Buffer> buffers_;
+  std::vector<WallContact> scratch_;  // permute()'s output, swapped in
 };
 
 /// The mass each touching end of one element damps against (normal and tangential
@@ -78,82 +108,107 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
                            double dt) {
   const std::size_t nw = walls.size();
   if (nw == 0) return;
-  if (nw != walls_ || state_.size() != 2 * nw * s.size()) reset(s.size(), nw);
+  if (nw != walls_ || offsets_.size() != s.size() + 1) reset(s.size(), nw);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-  // Invariant kept below: a slot that is not touching holds a zero state, force and
-  // stiffness, so an element far from a wall (most element-wall pairs of a box) costs one
-  // plane distance and no writes unless it has just left the wall.
-#pragma omp parallel for schedule(static) if (parallel_worth(n))
-  for (std::ptrdiff_t e = 0; e < n; ++e) {
-    Capsule c{s.position[e], Vec3::UnitZ(), s.half_length[e], s.radius[e]};
-    bool have_axis = false;  // the axis (a quaternion rotation) only when some wall is near
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::size_t w = 0; w < nw; ++w) {
-      const std::size_t slot = static_cast<std::size_t>(e) * nw + w;
-      // Centre farther from the plane than the half length plus the radius: neither end
-      // can touch; skip the geometry.
-      const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
-      const bool near = height <= c.half_length + c.radius;
-      const bool was_touching = touching_[2 * slot] || touching_[2 * slot + 1];
-      if (!near && !was_touching) continue;
-      bool touched[2] = {false, false};
-      Vec3 on_wall = Vec3::Zero();
-      if (near) {
+  const std::size_t max_threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (buffers_.size() < max_threads) buffers_.resize(max_threads);
+  std::size_t total = 0;
+#pragma omp parallel if (parallel_worth(n))
+  {
+    // The chunks of schedule(static): contiguous, ascending with the thread number.
+    const std::ptrdiff_t threads = omp_get_num_threads(), me = omp_get_thread_num();
+    const std::ptrdiff_t lo = n * me / threads, hi = n * (me + 1) / threads;
+    std::vector<WallContact>& out = buffers_[static_cast<std::size_t>(me)].contacts;
+    out.clear();
+    for (std::ptrdiff_t e = lo; e < hi; ++e) {
+      Capsule c{s.position[e], Vec3::UnitZ(), s.half_length[e], s.radius[e]};
+      bool have_axis = false;  // the axis (a quaternion rotation) only when some wall is near
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      // The old contacts of e, sorted by (wall, end); `old` advances with the wall loop.
+      std::uint32_t old = offsets_[e];
+      const std::uint32_t old_end = offsets_[e + 1];
+      for (std::size_t w = 0; w < nw; ++w) {
+        while (old < old_end && std::size_t{contacts_[old].wall} < w)
+          ++old;
+        // Centre farther from the plane than the half length plus the radius: neither end
+        // can touch; skip the geometry.
+        const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
+        if (!(height <= c.half_length + c.radius)) continue;
         if (!have_axis) {
           c.axis = body_axis(s.orientation[e]);
           have_axis = true;
         }
         const PlaneContacts pc = segment_plane(c, walls[w].plane);
+        if (pc.count == 0) continue;
         const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
+        const std::size_t group = out.size();
+        Vec3 on_wall = Vec3::Zero();
         for (int k = 0; k < pc.count; ++k) {
-          const std::size_t h = 2 * slot + static_cast<std::size_t>(pc.end[k]);
+          const std::uint8_t end = static_cast<std::uint8_t>(pc.end[k]);
+          // pc is in end order, so the old contact of this end (if any) is at or after `old`.
+          std::uint32_t h = old;
+          while (h < old_end && std::size_t{contacts_[h].wall} == w && contacts_[h].end < end)
+            ++h;
+          const bool had =
+              h < old_end && std::size_t{contacts_[h].wall} == w && contacts_[h].end == end;
           const ContactGeometry& g = pc.contact[k];
           const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
                                                         walls[w].velocity, Vec3::Zero());
-          const PairState state = touching_[h] ? state_[h] : PairState{};
-          const auto r = model.force(g, motion, state, mass[k], dt);
-          state_[h] = r.state;
-          normal_force_[h] = r.normal_force;
-          stiffness_[h] = r.normal_stiffness;
-          touched[pc.end[k]] = true;
+          const auto r =
+              model.force(g, motion, had ? contacts_[h].state : PairState{}, mass[k], dt);
+          WallContact& rec = out.emplace_back();
+          rec.state = r.state;
+          rec.normal_force = r.normal_force;
+          rec.stiffness = r.normal_stiffness;
+          rec.element = static_cast<std::uint32_t>(e);
+          rec.wall = static_cast<std::uint16_t>(w);
+          rec.end = end;
           f += r.force_on_i;
           t += r.torque_on_i;
           on_wall -= r.force_on_i;
         }
+        for (std::size_t k = group; k < out.size(); ++k)
+          out[k].on_wall = {on_wall.x(), on_wall.y(), on_wall.z()};
       }
-      for (int end = 0; end < 2; ++end) {
-        const std::size_t h = 2 * slot + static_cast<std::size_t>(end);
-        if (!touched[end] && touching_[h]) {
-          state_[h] = PairState{};
-          normal_force_[h] = 0.0;
-          stiffness_[h] = 0.0;
-        }
-        touching_[h] = touched[end] ? 1 : 0;
-      }
-      force_on_wall_[slot] = on_wall;
+      s.force[e] += f;
+      s.torque[e] += t;
     }
-    s.force[e] += f;
-    s.torque[e] += t;
+    // Every old contact has been read: the list is rebuilt in place from the buffers.
+#pragma omp barrier
+#pragma omp single
+    {
+      total = 0;
+      for (std::ptrdiff_t k = 0; k < threads; ++k)
+        total += buffers_[static_cast<std::size_t>(k)].contacts.size();
+      contacts_.resize(total);
+    }  // implicit barrier
+    std::size_t base = 0;
+    for (std::ptrdiff_t k = 0; k < me; ++k)
+      base += buffers_[static_cast<std::size_t>(k)].contacts.size();
+    std::copy(out.begin(), out.end(), contacts_.begin() + static_cast<std::ptrdiff_t>(base));
+    std::size_t p = 0;
+    for (std::ptrdiff_t e = lo; e < hi; ++e) {
+      offsets_[e] = static_cast<std::uint32_t>(base + p);
+      while (p < out.size() && out[p].element == static_cast<std::uint32_t>(e))
+        ++p;
+    }
   }
-  // Wall totals in ascending element order (fixed: the same sums on any thread count);
-  // slots without contact hold zeros (the invariant above) and are skipped.
-  for (std::size_t w = 0; w < nw; ++w) {
-    Wall& wall = walls[w];
+  offsets_[s.size()] = static_cast<std::uint32_t>(total);
+  // Wall totals in ascending element order (fixed: the same sums on any thread count): the
+  // force of each (element, wall) once, at its first end, then stiffness and count per end.
+  for (Wall& wall : walls) {
     wall.force.setZero();
     wall.normal_stiffness = 0.0;
     wall.contacts = 0;
   }
-  for (std::size_t e = 0; e < s.size(); ++e) {
-    for (std::size_t w = 0; w < nw; ++w) {
-      const std::size_t slot = e * nw + w;
-      if (!touching_[2 * slot] && !touching_[2 * slot + 1]) continue;
-      Wall& wall = walls[w];
-      wall.force += force_on_wall_[slot];
-      for (int end = 0; end < 2; ++end) {
-        wall.normal_stiffness += stiffness_[2 * slot + end];
-        wall.contacts += touching_[2 * slot + end];
-      }
-    }
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const WallContact& c = contacts_[k];
+    Wall& wall = walls[c.wall];
+    const bool first =
+        k == 0 || contacts_[k - 1].element != c.element || contacts_[k - 1].wall != c.wall;
+    if (first) wall.force += Vec3(c.on_wall[0], c.on_wall[1], c.on_wall[2]);
+    wall.normal_stiffness += c.stiffness;
+    wall.contacts += 1;
   }
 }
 
