@@ -1,8 +1,15 @@
 #include "boundary/wall_contacts.h"
 
+#include <limits>
+#include <stdexcept>
+
 namespace fiberdem {
 
 void WallContacts::reset(std::size_t elements, std::size_t walls) {
+  // The record's index widths (WallContact::element, ::wall) and the 32-bit offsets.
+  if (walls > std::numeric_limits<std::uint16_t>::max() ||
+      2 * walls * elements > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("WallContacts: too many elements or walls for 32-bit offsets");
   walls_ = walls;
   offsets_.assign(elements + 1, 0);
   contacts_.clear();
