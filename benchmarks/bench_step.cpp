@@ -396,9 +396,9 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
       {"bond store (8 arrays)", bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
       {"wall contacts (CSR offsets, list of touching ends, thread buffers)", walls},
-      {"contact pass: per slot (force, point, normal force, flags, joint slots) and axes", pass},
-      {"contact pass: pair history (state, touching, keys, remap scratch)", history},
-      {"contact pass: joint terms (terms, keys, springs, forces, points, CSR)", joints},
+      {"contact pass: per slot (force, point, normal force, flags) and axes", pass},
+      {"contact pass: pair history (state, touching, states saved at a rebuild)", history},
+      {"contact pass: joint terms (terms, springs, forces, points, CSR, saved states)", joints},
   };
   double total = 0.0;
   for (const auto& [label, bytes] : rows) {
