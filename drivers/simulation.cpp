@@ -166,7 +166,7 @@ void Simulation::reorder_fibers() {
   // Bonds are indexed by their lower element and whole fibers moved, so the same order
   // applies (the unused entry of each fiber's last element stays last in its fiber).
   permute_in_place(bonds_.active, order);
-  permute_in_place(bonds_.params, order);
+  permute_in_place(bonds_.param_index, order);
   permute_in_place(bonds_.rest_rotation, order);
   permute_in_place(bonds_.force_on_lower, order);
   permute_in_place(bonds_.torque_on_lower, order);

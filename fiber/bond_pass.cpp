@@ -19,7 +19,7 @@ void compute_bonds(ElementStore& s, BondStore& b) {
                             s.orientation[j],      s.velocity[i],         s.velocity[j],
                             s.angular_velocity[i], s.angular_velocity[j], s.half_length[i],
                             s.half_length[j]};
-      const BondResult r = bond_force(b.params[i], b.rest_rotation[i], pair);
+      const BondResult r = bond_force(b.params(i), b.rest_rotation[i], pair);
       b.force_on_lower[i] = r.force_on_i;
       b.torque_on_lower[i] = r.torque_on_i;
       b.torque_on_upper[i] = r.torque_on_j;
@@ -58,7 +58,7 @@ std::vector<TimeStepLimit> bond_time_step_limits(const ElementStore& s, const Bo
   auto reduced = [](double a, double c) { return a * c / (a + c); };
   for (std::size_t i = 0; i < b.size(); ++i) {
     if (!b.active[i]) continue;
-    const BondParams& p = b.params[i];
+    const BondParams& p = b.params(i);
     const double m = reduced(s.mass[i], s.mass[i + 1]);
     const double it = reduced(s.inertia_transverse[i], s.inertia_transverse[i + 1]);
     const double ia = reduced(s.inertia_axial[i], s.inertia_axial[i + 1]);

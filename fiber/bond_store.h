@@ -13,17 +13,21 @@
 namespace fiberdem {
 
 struct BondStore {
-  std::vector<std::uint8_t> active;    ///< 1 where element b bonds to b+1
-  std::vector<BondParams> params;      ///< constants of bond b
-  std::vector<Quat> rest_rotation;     ///< q0 = q_b^-1 q_{b+1} in the rest state
+  std::vector<std::uint8_t> active;  ///< 1 where element b bonds to b+1
+  /// Constants of bond b: param_table[param_index[b]]. Bonds between equal elements share
+  /// one entry (a packing of equal fibers has one), 4 bytes a bond instead of 72.
+  std::vector<std::uint32_t> param_index;
+  std::vector<BondParams> param_table;
+  std::vector<Quat> rest_rotation;  ///< q0 = q_b^-1 q_{b+1} in the rest state
   // Results of the last bond pass, per bond.
-  std::vector<Vec3> force_on_lower;    ///< N; the upper element receives the negative
-  std::vector<Vec3> torque_on_lower;   ///< N m
-  std::vector<Vec3> torque_on_upper;   ///< N m
-  std::vector<double> axial_force;     ///< f_b, N, positive in tension
-  std::vector<double> energy;          ///< J
+  std::vector<Vec3> force_on_lower;   ///< N; the upper element receives the negative
+  std::vector<Vec3> torque_on_lower;  ///< N m
+  std::vector<Vec3> torque_on_upper;  ///< N m
+  std::vector<double> axial_force;    ///< f_b, N, positive in tension
+  std::vector<double> energy;         ///< J
 
   std::size_t size() const { return active.size(); }
+  const BondParams& params(std::size_t b) const { return param_table[param_index[b]]; }
   std::size_t bond_count() const;
 };
 

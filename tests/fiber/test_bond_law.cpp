@@ -383,13 +383,13 @@ TEST_CASE("bonds built as_given are stress-free in their given shape", "[fiber][
     INFO("bond " << k);
     // l_b is the centre distance of the bent pair, the joints coincide, q0 is the present
     // relative rotation: only round-off remains.
-    CHECK(b.params[k].rest_length == Approx((s.position[k + 1] - s.position[k]).norm()));
-    CHECK(b.force_on_lower[k].norm() < 1e-14 * force_scale(b.params[k]));
-    CHECK(b.torque_on_lower[k].norm() < 1e-14 * moment_scale(b.params[k]));
+    CHECK(b.params(k).rest_length == Approx((s.position[k + 1] - s.position[k]).norm()));
+    CHECK(b.force_on_lower[k].norm() < 1e-14 * force_scale(b.params(k)));
+    CHECK(b.torque_on_lower[k].norm() < 1e-14 * moment_scale(b.params(k)));
   }
   // The same shape with a straight rest is strongly loaded (the test can fail).
   BondStore straight = make_bonds(s, {kE, kNu, 0.1}, {1});
   s.clear_forces();
   compute_bonds(s, straight);
-  CHECK(straight.torque_on_lower[0].norm() > 0.1 * moment_scale(straight.params[0]));
+  CHECK(straight.torque_on_lower[0].norm() > 0.1 * moment_scale(straight.params(0)));
 }

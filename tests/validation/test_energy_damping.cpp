@@ -104,7 +104,7 @@ TEST_CASE("bond damping gives the designed decay of a single bond mode", "[valid
                              yaml(Vec3(-f, 0.0, 0.0)) +
                              "}\n        - {element: 1, force: " + yaml(Vec3(f, 0.0, 0.0)) + "}\n";
     Simulation sim(parse_experiment(text, "decay.yaml"));
-    const BondParams& p = sim.bonds().params[0];
+    const BondParams& p = sim.bonds().params(0);
     const double m_eff = 0.5 * sim.elements().mass[0];
     const double w = std::sqrt(p.stiffness_normal / m_eff), dt = sim.time_step();
     const double rest = p.rest_length, stretch = f / p.stiffness_normal;

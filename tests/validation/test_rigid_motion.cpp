@@ -29,11 +29,11 @@ BondLoads bond_loads(const Simulation& sim) {
   const BondStore& b = sim.bonds();
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (!b.active[k]) continue;
-    const double f = b.params[k].stiffness_normal * b.params[k].rest_length;
+    const double f = b.params(k).stiffness_normal * b.params(k).rest_length;
     m.force = std::max(m.force, b.force_on_lower[k].norm() / f);
     m.torque =
         std::max(m.torque, std::max(b.torque_on_lower[k].norm(), b.torque_on_upper[k].norm()) /
-                               (f * b.params[k].rest_length));
+                               (f * b.params(k).rest_length));
   }
   return m;
 }
