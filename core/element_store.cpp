@@ -23,9 +23,17 @@ std::size_t ElementStore::add_element(const Vec3& x, const Quat& q, double r, do
   fiber.push_back(static_cast<std::int32_t>(fiber_count()));
   id.push_back(static_cast<std::int64_t>(position.size() - 1));
   fixed.push_back(0);
-  external_force.push_back(Vec3::Zero());
-  external_torque.push_back(Vec3::Zero());
+  if (has_external_loads()) {
+    external_force.push_back(Vec3::Zero());
+    external_torque.push_back(Vec3::Zero());
+  }
   return position.size() - 1;
+}
+
+void ElementStore::enable_external_loads() {
+  if (has_external_loads()) return;
+  external_force.assign(size(), Vec3::Zero());
+  external_torque.assign(size(), Vec3::Zero());
 }
 
 void ElementStore::end_fiber() {
@@ -41,7 +49,8 @@ Vec3 spin_momentum(const ElementStore& s, std::size_t i) {
   // I_lab w = I_t w + (I_a - I_t)(a.w) a for an axisymmetric body with axis a.
   const Vec3 a = body_axis(s.orientation[i]);
   const Vec3& w = s.angular_velocity[i];
-  return s.inertia_transverse[i] * w + (s.inertia_axial[i] - s.inertia_transverse[i]) * a.dot(w) * a;
+  return s.inertia_transverse[i] * w +
+         (s.inertia_axial[i] - s.inertia_transverse[i]) * a.dot(w) * a;
 }
 
 double kinetic_energy(const ElementStore& s) {
@@ -55,7 +64,8 @@ double kinetic_energy(const ElementStore& s) {
 
 Vec3 linear_momentum(const ElementStore& s) {
   Vec3 p = Vec3::Zero();
-  for (std::size_t i = 0; i < s.size(); ++i) p += s.mass[i] * s.velocity[i];
+  for (std::size_t i = 0; i < s.size(); ++i)
+    p += s.mass[i] * s.velocity[i];
   return p;
 }
 

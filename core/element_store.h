@@ -32,8 +32,10 @@ struct ElementStore {
   std::vector<std::int32_t> fiber;         ///< owning fiber index
   std::vector<std::int64_t> id;            ///< stable identity, unchanged by reordering
   std::vector<std::uint8_t> fixed;         ///< 1 = held in place and orientation
-  std::vector<Vec3> external_force;        ///< constant applied force, N
-  std::vector<Vec3> external_torque;       ///< constant applied torque, N m
+  /// Constant applied force (N) and torque (N m). Empty (48 bytes an element saved) until
+  /// enable_external_loads(): almost no packing has any.
+  std::vector<Vec3> external_force;
+  std::vector<Vec3> external_torque;
 
   /// Fiber ranges: fiber f owns [first[f], first[f+1]). Always holds fiber_count()+1 entries.
   std::vector<std::size_t> first{0};
@@ -47,6 +49,10 @@ struct ElementStore {
   std::size_t add_element(const Vec3& x, const Quat& q, double radius, double half_length,
                           double density);
   void end_fiber();
+
+  bool has_external_loads() const { return !external_force.empty(); }
+  /// Sizes external_force/torque to the store, zero-filled, if they are not yet.
+  void enable_external_loads();
 
   /// Zeroes force and torque of every element.
   void clear_forces();

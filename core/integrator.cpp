@@ -69,10 +69,12 @@ void drift(ElementStore& s, double dt) {
 
 void add_body_forces(ElementStore& s, const Vec3& gravity, double gamma) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  const bool loads = s.has_external_loads();
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    Vec3 f = s.external_force[i] + s.mass[i] * gravity;
-    Vec3 t = s.external_torque[i];
+    // Without loads, a zero vector in their place: the same arithmetic (and bits).
+    Vec3 f = (loads ? s.external_force[i] : Vec3::Zero()) + s.mass[i] * gravity;
+    Vec3 t = loads ? s.external_torque[i] : Vec3::Zero();
     if (gamma != 0.0) {
       f -= gamma * s.mass[i] * s.velocity[i];
       t -= gamma * spin_momentum(s, i);

@@ -74,8 +74,10 @@ void permute_elements(ElementStore& s, const std::vector<std::uint32_t>& order) 
   permute_in_place(s.inertia_transverse, order);
   permute_in_place(s.id, order);
   permute_in_place(s.fixed, order);
-  permute_in_place(s.external_force, order);
-  permute_in_place(s.external_torque, order);
+  if (s.has_external_loads()) {
+    permute_in_place(s.external_force, order);
+    permute_in_place(s.external_torque, order);
+  }
   // New fiber numbers in the new order; a fiber starts where the old fiber index changes.
   std::vector<std::int32_t> old_fiber = s.fiber;
   s.first.assign(1, 0);

@@ -51,6 +51,7 @@ std::vector<std::uint8_t> build_scene_fibers(const ExperimentConfig& c, ElementS
       s.velocity[first + e].setZero();
       s.angular_velocity[first + e].setZero();
     }
+    if (!sf.forces.empty() || !sf.torques.empty()) s.enable_external_loads();
     for (const SceneLoad& l : sf.forces)
       s.external_force[first + l.element] += l.value;
     for (const SceneLoad& l : sf.torques)

@@ -105,6 +105,7 @@ TEST_CASE("constant force and torque: velocity Verlet is exact for constant acce
   const Vec3 f(2e-6, -1e-6, 3e-6), t(0.0, 4e-12, -3e-12);
   const Vec3 v0(0.01, 0.02, -0.03);
   s.velocity[0] = v0;
+  s.enable_external_loads();
   s.external_force[0] = f;
   s.external_torque[0] = t;
   const ForceLaw loads = [](ElementStore& st) { add_body_forces(st, Vec3::Zero(), 0.0); };

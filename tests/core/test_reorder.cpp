@@ -20,6 +20,7 @@ ElementStore random_fibers(int fibers, std::uint64_t seed, double box) {
   ElementStore s = test::random_packing(fibers, seed, box);
   std::mt19937_64 rng(seed + 1);
   std::normal_distribution<double> g(0.0, 1.0);
+  s.enable_external_loads();
   for (std::size_t i = 0; i < s.size(); ++i) {
     s.velocity[i] = Vec3(g(rng), g(rng), g(rng));
     s.external_force[i] = Vec3(g(rng), g(rng), g(rng));
