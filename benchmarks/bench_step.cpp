@@ -167,6 +167,7 @@ bool load(const std::string& path, Cached& c) {
 SimulationSetup setup_from(const Cached& c) {
   SimulationSetup setup;
   ElementStore& s = setup.elements;
+  s.reserve(c.x.size());
   std::size_t e = 0;
   for (int size : c.fiber_sizes) {
     for (int k = 0; k < size; ++k, ++e) {
@@ -377,9 +378,9 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
                        cap(s.half_length) + cap(s.mass) + cap(s.inertia_axial) +
                        cap(s.inertia_transverse) + cap(s.fiber) + cap(s.id) + cap(s.fixed) +
                        cap(s.external_force) + cap(s.external_torque) + cap(s.first);
-  const double bonds = cap(b.active) + cap(b.param_index) + cap(b.param_table) + cap(b.rest_rotation) +
-                       cap(b.force_on_lower) + cap(b.torque_on_lower) + cap(b.torque_on_upper) +
-                       cap(b.axial_force) + cap(b.energy);
+  const double bonds = cap(b.active) + cap(b.param_index) + cap(b.param_table) +
+                       cap(b.rest_rotation) + cap(b.force_on_lower) + cap(b.torque_on_lower) +
+                       cap(b.torque_on_upper) + cap(b.axial_force) + cap(b.energy);
   const double pass = static_cast<double>(cp.memory_bytes());
   const double history = static_cast<double>(cp.history().memory_bytes());
   const double joints = static_cast<double>(cp.joints().memory_bytes());

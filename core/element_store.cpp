@@ -30,6 +30,23 @@ std::size_t ElementStore::add_element(const Vec3& x, const Quat& q, double r, do
   return position.size() - 1;
 }
 
+void ElementStore::reserve(std::size_t n) {
+  position.reserve(n);
+  orientation.reserve(n);
+  velocity.reserve(n);
+  angular_velocity.reserve(n);
+  force.reserve(n);
+  torque.reserve(n);
+  radius.reserve(n);
+  half_length.reserve(n);
+  mass.reserve(n);
+  inertia_axial.reserve(n);
+  inertia_transverse.reserve(n);
+  fiber.reserve(n);
+  id.reserve(n);
+  fixed.reserve(n);
+}
+
 void ElementStore::enable_external_loads() {
   if (has_external_loads()) return;
   external_force.assign(size(), Vec3::Zero());

@@ -49,6 +49,9 @@ struct ElementStore {
   std::size_t add_element(const Vec3& x, const Quat& q, double radius, double half_length,
                           double density);
   void end_fiber();
+  /// Room for n elements in every array, before a set-up adds them (no growth copies, no
+  /// spare capacity).
+  void reserve(std::size_t n);
 
   bool has_external_loads() const { return !external_force.empty(); }
   /// Sizes external_force/torque to the store, zero-filled, if they are not yet.

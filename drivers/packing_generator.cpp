@@ -323,6 +323,7 @@ Packing generate_packing(const PackingSpec& spec) {
 
   // Tips at c -+ (L/2) a: the builder puts the axis ends at c -+ h a and the elements on it.
   ElementStore& store = packing.elements;
+  store.reserve(count * static_cast<std::size_t>(axis == 0.0 ? 1 : spec.elements_per_fiber));
   const double half_tip = 0.5 * tip_to_tip;
   for (std::size_t f = 0; f < count; ++f) {
     if (axis == 0.0) {
