@@ -1,9 +1,9 @@
-// The contact chord (segment_segment steps 3-4) against the session-3 implementation kept
-// in geometry_reference.cpp: the production code evaluates the depth along the chord from
-// precomputed scalar quadratics and takes other shortcuts that must not change the
-// physics beyond round-off. Random touching pairs of element-like capsules (half length
-// 0-2.4 r, as the paper's elements: 1.5 r), with every contact pattern, joints
-// (an end of b at an end of a), near-parallel pairs and deep and shallow overlaps.
+// The contact chord (segment_segment steps 3-4) against an independent oracle written from
+// its definition (chord_oracle.h: bisection for the ends, a fine composite Gauss rule for
+// the integrals, the curvature tensor diagonalised). Random touching pairs of element-like
+// capsules (half length 0-2.4 r, as the paper's elements: 1.5 r), with every contact
+// pattern, joints (an end of b at an end of a), spheres on cylinder sides, near-parallel
+// pairs and deep and shallow overlaps.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,7 +12,7 @@
 
 #include "contact/geometry/segment_segment.h"
 #include "contact/laws/kidokoro_normal.h"
-#include "tests/contact/geometry_reference.h"
+#include "tests/contact/chord_oracle.h"
 
 using namespace fiberdem;
 
@@ -30,7 +30,7 @@ double relative(double a, double b) {
 
 }  // namespace
 
-TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to round-off",
+TEST_CASE("segment_segment: the chord agrees with its definition",
           "[contact][segment_segment][chord]") {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), uniform(0.0, 1.0);
@@ -39,9 +39,9 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
   material.youngs_modulus_i = material.youngs_modulus_j = 1e7;
   material.poisson_ratio_i = material.poisson_ratio_j = 0.3;
   const KidokoroNormal law{KidokoroNormal::Params(material)};
-  int touching = 0, line_branch = 0, side_side = 0, end_side = 0, end_end = 0;
+  int touching = 0, line_branch = 0, side_side = 0, end_side = 0, end_end = 0, sphere_side = 0;
   double worst_length = 0.0, worst_integral = 0.0, worst_point = 0.0, worst_force = 0.0,
-         worst_stiffness = 0.0, worst_curvature = 0.0;
+         worst_stiffness = 0.0, worst_curvature = 0.0, worst_weight = 0.0, oracle_error = 0.0;
   while (touching < 20000) {
     const int kind = touching % 4;
     const double ha = uniform(rng) < 0.05 ? 0.0 : (kind == 0 ? 1.5 * r : 2.4 * r * uniform(rng));
@@ -59,53 +59,72 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
       b.axis = (a.axis + std::pow(10.0, -9.0 + 8.0 * uniform(rng)) * random_unit(rng)).normalized();
     }
     const ContactGeometry g = segment_segment(a, b);
-    const ContactGeometry o = reference::segment_segment(a, b);
-    REQUIRE(g.touching == o.touching);
     if (!g.touching || g.overlap > 0.2 * r) continue;
-    // A sphere against a cylinder side takes the closed-form chord since session 4, which
-    // the session-3 code did not have (its general path differs from it by its own
-    // quadrature error): tested against the exact integral below.
-    const bool sphere_side = (a.half_length == 0.0 && std::abs(g.t) < 1.0) ||
-                             (b.half_length == 0.0 && std::abs(g.s) < 1.0);
-    if (sphere_side) continue;
     ++touching;
     side_side += g.pattern == ContactPattern::side_side;
     end_side += g.pattern == ContactPattern::end_side;
     end_end += g.pattern == ContactPattern::end_end;
-    // Step 1 (closest points, normal, overlap) is unchanged: the same bits.
-    REQUIRE(g.overlap == o.overlap);
-    REQUIRE(g.normal == o.normal);
-    REQUIRE(g.pattern == o.pattern);
+    sphere_side += (a.half_length == 0.0 && std::abs(g.t) < 1.0) ||
+                   (b.half_length == 0.0 && std::abs(g.s) < 1.0);
+    const Vec3 p = axis_point(a, g.s);
+    const oracle::Chord o = oracle::contact_chord(a, b, p, g.normal, g.overlap);
+    if (touching % 10 == 0) {
+      // The oracle's own error: the same with twice as many sub-intervals.
+      const oracle::Chord fine = oracle::contact_chord(a, b, p, g.normal, g.overlap, 32);
+      oracle_error =
+          std::max({oracle_error, relative(o.line_depth_integral, fine.line_depth_integral),
+                    (o.point - fine.point).norm() / r});
+    }
     worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
     worst_integral =
         std::max(worst_integral, relative(g.line_depth_integral, o.line_depth_integral));
     worst_point = std::max(worst_point, (g.point - o.point).norm() / r);
+    worst_weight = std::max({worst_weight, std::abs(g.cap_weight_i - o.cap_weight_i),
+                             std::abs(g.cap_weight_j - o.cap_weight_j)});
     worst_curvature = std::max({worst_curvature, std::abs(g.curvature_min - o.curvature_min) * r,
                                 std::abs(g.curvature_max - o.curvature_max) * r});
-    const NormalForce f = law.force(g), fo = law.force(o);
+    ContactGeometry exact = g;
+    exact.line_length = o.line_length;
+    exact.line_depth_integral = o.line_depth_integral;
+    exact.point = o.point;
+    exact.cap_weight_i = o.cap_weight_i;
+    exact.cap_weight_j = o.cap_weight_j;
+    exact.curvature_min = o.curvature_min;
+    exact.curvature_max = o.curvature_max;
+    const NormalForce f = law.force(g), fo = law.force(exact);
     line_branch += fo.line_contact;
     worst_force = std::max(worst_force, relative(f.force, fo.force));
     worst_stiffness = std::max(worst_stiffness, relative(f.stiffness, fo.stiffness));
   }
   INFO("worst relative differences: line_length "
        << worst_length << ", depth integral " << worst_integral << ", point/r " << worst_point
-       << ", curvature*r " << worst_curvature << ", force " << worst_force << ", stiffness "
-       << worst_stiffness);
+       << ", cap weight " << worst_weight << ", curvature*r " << worst_curvature << ", force "
+       << worst_force << ", stiffness " << worst_stiffness << "; oracle error " << oracle_error
+       << "; side_side " << side_side << ", end_side " << end_side << ", end_end " << end_end
+       << ", sphere_side " << sphere_side << ", line branch " << line_branch);
   // Every pattern and both branches of the normal law are exercised.
   CHECK(side_side > 1000);
   CHECK(end_side > 1000);
   CHECK(end_end > 200);
+  CHECK(sphere_side > 200);
   CHECK(line_branch > 200);
-  // The chord ends are Newton roots stopped at 1e-12 (r_i + r_j); the depth is evaluated
-  // from the same dot products in another order (a few ulps of r, ~1e-19 m, against
-  // overlaps down to ~1e-9 r). The ends are then equal to ~1e-12 r, and the integral,
-  // whose sensitivity to an end is the depth there (0), to round-off of its terms.
-  // Bounds: 1e-9 relative, the brief's "far below the model's error" (the model's own
-  // discretisation, the 4-point quadrature, is ~1e-7): a systematic change of the chord
-  // would show at 1e-3 or more.
+  // The oracle's own error, from the same rule on twice as many sub-intervals: round-off
+  // (the integrand is analytic on each sub-interval and 10-point Gauss converges as
+  // rho^-20), measured 1.9e-14.
+  CHECK(oracle_error < 1e-12);
+  // segment_segment's chord ends are Newton roots stopped at 1e-12 (r_i + r_j), its
+  // integrals closed forms or Gauss rules chosen for a relative error below ~1e-12
+  // (root_integrals), so it should agree with the definition to ~1e-11 after the
+  // round-off of the depth (a difference of terms ~r against overlaps down to ~1e-5 r
+  // here). Measured: line_length 9.8e-13, depth integral 9.9e-12, point 5.9e-12 r, cap
+  // weight 1.2e-11, curvature 1.2e-11/r, force and stiffness 1.0e-10 (through the
+  // elliptic factor's sensitivity to K_min/K_max). Bounds: 1e-9, the brief's "far below
+  // the model's error" (session 4's 4-point rule was 3e-4 off in the depth integral and
+  // 5e-6 in the force on this sample): a systematic change would show at 1e-6 or more.
   CHECK(worst_length < 1e-9);
   CHECK(worst_integral < 1e-9);
   CHECK(worst_point < 1e-9);
+  CHECK(worst_weight < 1e-9);
   CHECK(worst_curvature < 1e-9);
   CHECK(worst_force < 1e-9);
   CHECK(worst_stiffness < 1e-9);
@@ -116,10 +135,12 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
 //   g(lambda) = r_s + r_c - sqrt(rho_s^2 + lambda^2) - rho_c,  rho = r - delta/2,
 // so its ends are +-L, L = sqrt((r_s + r_c - rho_c)^2 - rho_s^2), and its depth integral is
 //   2 [(r_s + r_c - rho_c) L - (L sqrt(rho_s^2 + L^2) + rho_s^2 asinh(L/rho_s))/2],
-// symmetric about x0 (the contact point). The closed form of segment_segment integrates it
-// by 4-point Gauss-Legendre on each half: its error grows as (L/rho_s)^8 ~ (2 delta/r)^4,
-// measured 1.2e-5 relative at delta = 0.2 r (the largest overlap tested) and 2e-10 at
-// delta = 0.01 r; bounds 2e-5 and 1e-9. L and the point are exact to round-off.
+// symmetric about x0 (the contact point). segment_segment integrates it in closed form too
+// (root_integrals), so they agree to round-off: the integral, ~L delta, is a difference of
+// terms ~L r, each exact to a few ulps, so its relative round-off is ~1e-16 r/delta times
+// the ~10 terms; measured 1.2e-12 at delta = 0.001 r, 6e-13 at 0.01 r, below 1e-13 beyond
+// 0.05 r; bound 1e-14 r/delta. (Session 4's 4-point Gauss rule was 1.2e-5 off at 0.2 r.)
+// L and the point are exact to round-off.
 TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord",
           "[contact][segment_segment][chord]") {
   const double r = 1.2e-3;
@@ -141,7 +162,7 @@ TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord
         INFO("r_c/r = " << rc_ratio << ", delta/r = " << depth << ", sphere first "
                         << sphere_first);
         CHECK(std::abs(g.line_length - 2.0 * half) < 1e-12 * half);
-        const double bound = std::max(1e-12, 2e-5 * std::pow(depth, 2.5));
+        const double bound = 1e-14 / depth;
         CHECK(std::abs(g.line_depth_integral / exact - 1.0) < bound);
         // x0: on the line of centres, r_s - delta/2 from the sphere's centre.
         const Vec3 x0 = sphere.centre - rho_s * Vec3::UnitZ();
