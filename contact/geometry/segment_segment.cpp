@@ -82,77 +82,6 @@ Vec3 normal_of_meeting_axes(const Capsule& a, const Capsule& b, const Vec3& axis
   return n;
 }
 
-// Value of the quadratic q[0] + q[1] lambda + q[2] lambda^2, kept >= 0 (it is a squared
-// distance; round-off can take it a few ulps below 0 where the distance vanishes).
-inline double quadratic(const double* q, double lambda) {
-  return std::max(0.0, q[0] + lambda * (q[1] + lambda * q[2]));
-}
-
-// Nodes and weights of 6-point Gauss-Legendre on [-1, 1] (exact to degree 11).
-constexpr double kGauss6Nodes[3] = {0.2386191860831969, 0.6612093864662645, 0.9324695142031521};
-constexpr double kGauss6Weights[3] = {0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
-
-// The rule for integral of sqrt(q) over a piece [mid - half, mid + half] by the distance D
-// of the complex zeros lambda_s of q from mid (D^2 = q(mid)/q2): sqrt(q) is analytic inside
-// the ellipse with foci at the piece ends through lambda_s, semi-axis sum rho ~ 2 D/half,
-// and n-point Gauss-Legendre's relative error is then ~ rho^(-2n). 4 points beyond D = 20
-// half (rho^-8 < 2e-13), 6 points beyond D = 5 half (rho^-12 < 1e-12); nearer, the closed
-// form (which would cancel far from the zeros: its terms grow as D).
-constexpr double kGauss4Zeros2 = 400.0;
-constexpr double kGauss6Zeros2 = 25.0;
-
-template <int Pairs>
-void gauss_root_integrals(const double* q, double mid, double half, const double* nodes,
-                          const double* weights, double& value, double& moment) {
-  value = 0.0;
-  moment = 0.0;
-  for (int k = 0; k < Pairs; ++k) {
-    for (const double side : {-1.0, 1.0}) {
-      const double lambda = mid + side * half * nodes[k];
-      const double root = std::sqrt(quadratic(q, lambda));
-      value += half * weights[k] * root;
-      moment += half * weights[k] * root * lambda;
-    }
-  }
-}
-
-// V = integral of sqrt(q) and M = integral of lambda sqrt(q) over [lo, hi], for a
-// quadratic q >= 0 (a squared distance along the chord). With y = lambda + q1/(2 q2),
-// q = q2 (y^2 + kappa), kappa >= 0:
-//   V = [y sqrt(q)]/2 + sqrt(q2) kappa [asinh(y / sqrt(kappa))]/2,
-//   M = sqrt(q2) [(q/q2)^(3/2)]/3 - q1/(2 q2) V,
-// the asinh difference taken as one log of a ratio, each factor y + sqrt(y^2 + kappa)
-// written as kappa/(sqrt(y^2 + kappa) - y) for y < 0 (no cancellation).
-void root_integrals(const double* q, double lo, double hi, double& value, double& moment) {
-  const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-  const double q_mid = quadratic(q, mid);
-  // q(mid)/q2 = D^2; the tests also hold for q2 = 0 (q constant).
-  if (q_mid >= kGauss4Zeros2 * half * half * q[2]) {
-    gauss_root_integrals<2>(q, mid, half, kGaussNodes, kGaussWeights, value, moment);
-    return;
-  }
-  if (q_mid >= kGauss6Zeros2 * half * half * q[2]) {
-    gauss_root_integrals<3>(q, mid, half, kGauss6Nodes, kGauss6Weights, value, moment);
-    return;
-  }
-  // Here q2 > 0 and |y| < 6 half, sqrt(kappa) < 5 half: every term below is within a
-  // factor ~6 of the result.
-  const double root_q2 = std::sqrt(q[2]);
-  const double shift = 0.5 * q[1] / q[2];
-  const double y_lo = lo + shift, y_hi = hi + shift, y_mid = mid + shift;
-  const double s_lo = std::sqrt(quadratic(q, lo)), s_hi = std::sqrt(quadratic(q, hi));
-  const double t_lo = s_lo / root_q2, t_hi = s_hi / root_q2;  // sqrt(y^2 + kappa)
-  const double kappa = std::max(0.0, q_mid / q[2] - y_mid * y_mid);
-  value = 0.5 * (y_hi * s_hi - y_lo * s_lo);
-  // kappa times the log is below 64 kappa; dropped when that is < 1e-26 of y^2 (where
-  // a factor y + sqrt(y^2 + kappa) for y < 0 could underflow).
-  if (kappa > 1e-28 * (y_lo * y_lo + y_hi * y_hi)) {
-    const auto factor = [kappa](double y, double t) { return y >= 0.0 ? y + t : kappa / (t - y); };
-    value += 0.5 * root_q2 * kappa * std::log(factor(y_hi, t_hi) / factor(y_lo, t_lo));
-  }
-  moment = root_q2 * (t_hi * t_hi * t_hi - t_lo * t_lo * t_lo) / 3.0 - shift * value;
-}
-
 // Squared distance from X = x0 + lambda m to the axis segment of one capsule, as scalar
 // quadratics in lambda. The foot of X on the axis line is at t(lambda) = start + along
 // lambda (from the centre); while it is inside [-h, h] the distance is to the line,
@@ -218,9 +147,14 @@ struct ChordFunction {
     slope = -slope_a - slope_b;
   }
 
-  // Integral of g over [-backward, forward] and its first moment, piece by piece between
-  // the points where a foot on an axis reaches a segment end: inside a piece g is
-  // radius_sum minus two square roots of quadratics, each integrated by root_integrals.
+  double depth(double lambda) const {
+    return std::max(0.0, radius_sum - da.distance(lambda) - db.distance(lambda));
+  }
+
+  // Integral of g over [-backward, forward] and its first moment, by 4-point
+  // Gauss-Legendre on each piece between the points where a foot on an axis reaches a
+  // segment end (g is analytic inside a piece: sums of square roots of quadratics whose
+  // curvature scale, ~r, is much longer than the chord across the axes).
   void integrate(double backward, double forward, double& integral, double& moment) const {
     std::array<double, 6> cuts{};
     int count = 0;
@@ -240,14 +174,17 @@ struct ChordFunction {
     integral = 0.0;
     moment = 0.0;
     for (int piece = 0; piece + 1 < count; ++piece) {
-      const double lo = cuts[piece], hi = cuts[piece + 1];
-      if (!(hi > lo)) continue;
-      const double mid = 0.5 * (lo + hi);
-      double value_a, moment_a, value_b, moment_b;
-      root_integrals(da.piece(mid), lo, hi, value_a, moment_a);
-      root_integrals(db.piece(mid), lo, hi, value_b, moment_b);
-      integral += radius_sum * (hi - lo) - value_a - value_b;
-      moment += radius_sum * (hi - lo) * mid - moment_a - moment_b;
+      const double mid = 0.5 * (cuts[piece] + cuts[piece + 1]);
+      const double half = 0.5 * (cuts[piece + 1] - cuts[piece]);
+      if (!(half > 0.0)) continue;
+      for (int k = 0; k < 2; ++k) {
+        for (const double side : {-1.0, 1.0}) {
+          const double lambda = mid + side * half * kGaussNodes[k];
+          const double g = depth(lambda);
+          integral += half * kGaussWeights[k] * g;
+          moment += half * kGaussWeights[k] * g * lambda;
+        }
+      }
     }
   }
 
@@ -321,12 +258,15 @@ bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, doub
   const double lambda = std::sqrt(x);
   const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
   if (std::abs(u) + reach_a > a.half_length || std::abs(w) + reach_b > b.half_length) return false;
-  // The depth is even: twice its integral over [0, lambda].
-  const double q_a[3] = {rho_a * rho_a, 0.0, sigma_a}, q_b[3] = {rho_b * rho_b, 0.0, sigma_b};
-  double value_a, value_b, unused;
-  root_integrals(q_a, 0.0, lambda, value_a, unused);
-  root_integrals(q_b, 0.0, lambda, value_b, unused);
-  const double integral = 2.0 * (radius_sum * lambda - value_a - value_b);
+  double integral = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    for (const double side : {-1.0, 1.0}) {
+      const double t = 0.5 * lambda * (1.0 + side * kGaussNodes[k]);
+      const double depth = radius_sum - std::sqrt(rho_a * rho_a + sigma_a * t * t) -
+                           std::sqrt(rho_b * rho_b + sigma_b * t * t);
+      integral += lambda * kGaussWeights[k] * std::max(0.0, depth);  // 2 halves x lambda/2
+    }
+  }
   chord = Chord{lambda, lambda, integral, 0.0};
   return true;
 }

@@ -21,10 +21,7 @@
 //    from one end of the overlap to the other) the point moves continuously.
 //    Cost: a crossing inside both cylinders (the common case) is solved in closed form
 //    (a scalar Newton iteration); other contacts need a bracketed Newton search for each
-//    chord end. The integrals are exact on each piece between foot crossings, where the
-//    depth is radius sum minus two square roots of quadratics: closed forms (log) where the
-//    zeros of a quadratic are near the piece, 4- or 6-point Gauss-Legendre where they are
-//    far enough for a relative error below ~1e-12.
+//    chord end and a piecewise Gauss quadrature (a few tens of distance evaluations).
 //    Near an isotropic relative curvature (K_max/K_min < 1.5, where m is ill-defined and
 //    swaps by 90 degrees through isotropy) the chord is blended towards the isotropic
 //    estimate (no shift of the point, parabolic chord of length 2 sqrt(2 delta/K)).
