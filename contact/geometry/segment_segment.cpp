@@ -224,21 +224,29 @@ struct Chord {
 
 // The common case, done in closed form: two cylinder sides crossing, the chord inside
 // both cylinders, or a sphere (an end sphere of a fiber: the joint sphere of
-// contact/joint_contacts.h, a single-element sphere) against a cylinder side. Then x0 is on the
-// common perpendicular, the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
-// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2 of
-// the angle between m and the axis), and the general search would find the same chord (its depth
-// function is this one wherever the feet on both axes stay inside the segments). Returns false when
-// the chord would leave a cylinder: the general path takes over.
-bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, double overlap,
-                    const Vec3& m, double guess, Chord& chord) {
+// contact/joint_contacts.h, a single-element sphere) against a cylinder side, or a capsule
+// touching with its end sphere only (P or Q at an end E of its axis, e.g. the element across
+// a joint, and the foot of the whole chord on that axis clamped at E: the depth in it is
+// r - |X - E|, a sphere's). Then x0 is on the common perpendicular (or on the line from the
+// end point), the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
+// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2
+// of the angle between m and the axis, 1 for a sphere), and the general search would find the
+// same chord (its depth function is this one wherever the feet on both axes stay inside the
+// segments, or clamped at the touching end). z_a, z_b: axial coordinates of x0 on each axis.
+// Returns false when the chord would leave a cylinder (or an end sphere's foot would leave
+// its end): the general path takes over.
+bool crossing_chord(const Capsule& a, double u, double z_a, const Capsule& b, double w, double z_b,
+                    double overlap, const Vec3& m, double guess, Chord& chord) {
   const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
   // A sphere's distance grows as sqrt(rho^2 + lambda^2) along any chord normal to n
-  // (sigma = 1), and it has no foot that could leave a segment (along = 0).
+  // (sigma = 1), and it has no foot that could leave a segment (along = 0). So does an end
+  // sphere's while the foot stays at its end.
   const double along_a = a.half_length > 0.0 ? m.dot(a.axis) : 0.0;
   const double along_b = b.half_length > 0.0 ? m.dot(b.axis) : 0.0;
-  const double sigma_a = (1.0 - along_a) * (1.0 + along_a);
-  const double sigma_b = (1.0 - along_b) * (1.0 + along_b);
+  const bool cap_a = a.half_length > 0.0 && std::abs(u) == a.half_length;
+  const bool cap_b = b.half_length > 0.0 && std::abs(w) == b.half_length;
+  const double sigma_a = cap_a ? 1.0 : (1.0 - along_a) * (1.0 + along_a);
+  const double sigma_b = cap_b ? 1.0 : (1.0 - along_b) * (1.0 + along_b);
   if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
   const double radius_sum = a.radius + b.radius;
   // Newton in x = lambda^2 on G(x) = R - sqrt(rho_a^2 + sigma_a x) - sqrt(rho_b^2 + sigma_b x),
@@ -257,7 +265,16 @@ bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, doub
   }
   const double lambda = std::sqrt(x);
   const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
-  if (std::abs(u) + reach_a > a.half_length || std::abs(w) + reach_b > b.half_length) return false;
+  // A side: the foot (at u, moving by at most reach) stays inside the segment. An end: the
+  // foot of x0 + lambda m, z + lambda along, stays beyond the end for |lambda| <= lambda
+  // (it is linear in lambda, so checking both chord ends suffices).
+  const bool a_fits =
+      cap_a ? (u > 0.0 ? z_a - reach_a >= a.half_length : z_a + reach_a <= -a.half_length)
+            : std::abs(u) + reach_a <= a.half_length;
+  const bool b_fits =
+      cap_b ? (w > 0.0 ? z_b - reach_b >= b.half_length : z_b + reach_b <= -b.half_length)
+            : std::abs(w) + reach_b <= b.half_length;
+  if (!(a_fits && b_fits)) return false;
   double integral = 0.0;
   for (int k = 0; k < 2; ++k) {
     for (const double side : {-1.0, 1.0}) {
@@ -438,8 +455,9 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
   g.point = x0;
   if (g.touching) {
     // The chord through x0 along the weakest relative curvature (cap weights taken at x0).
-    const double w_a = cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius);
-    const double w_b = cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius);
+    const double z_a = (x0 - a.centre).dot(a.axis), z_b = (x0 - b.centre).dot(b.axis);
+    const double w_a = cap_weight(z_a, a.half_length, a.radius);
+    const double w_b = cap_weight(z_b, b.half_length, b.radius);
     const RelativeCurvature k0 =
         relative_curvature(g.normal, a.axis, a.radius, w_a, b.axis, b.radius, w_b);
     // One chord, along direction m with curvature k_m there: closed form for a crossing
@@ -450,10 +468,14 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
       Chord chord;
       // Each body a sphere or touched on its cylinder side (the foot inside its segment,
       // no cap weight): the depth along the chord is sqrt-of-quadratic on both.
-      const bool side_a = a.half_length == 0.0 || (std::abs(ax.u) < a.half_length && w_a == 0.0);
-      const bool side_b = b.half_length == 0.0 || (std::abs(ax.w) < b.half_length && w_b == 0.0);
+      // Or touched with an end sphere only (P or Q at an end): crossing_chord checks that
+      // the foot stays there.
+      const bool side_a = a.half_length == 0.0 || std::abs(ax.u) == a.half_length ||
+                          (std::abs(ax.u) < a.half_length && w_a == 0.0);
+      const bool side_b = b.half_length == 0.0 || std::abs(ax.w) == b.half_length ||
+                          (std::abs(ax.w) < b.half_length && w_b == 0.0);
       if (side_a && side_b && hertz_reach > 0.0 &&
-          crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord)) {
+          crossing_chord(a, ax.u, z_a, b, ax.w, z_b, g.overlap, m, hertz_reach, chord)) {
         return chord;
       }
       const ChordFunction depth(a, b, x0, m);

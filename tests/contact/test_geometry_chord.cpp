@@ -207,6 +207,10 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
 // by 4-point Gauss-Legendre on each half: its error grows as (L/rho_s)^8 ~ (2 delta/r)^4,
 // measured 1.2e-5 relative at delta = 0.2 r (the largest overlap tested) and 2e-10 at
 // delta = 0.01 r; bounds 2e-5 and 1e-9. L and the point are exact to round-off.
+// The same sphere as the end sphere of a capsule (half length 1.5 r, its axis tilted from
+// the normal by 0 or 0.5 rad, towards the cylinder's axis or across it), whose foot stays
+// at that end along the whole chord: the depth in it is the sphere's, and so is the chord
+// (the end-sphere closed form), to round-off of the axial coordinates (1e-12).
 TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord",
           "[contact][segment_segment][chord]") {
   const double r = 1.2e-3;
@@ -215,24 +219,35 @@ TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord
       const double rc = rc_ratio * r, delta = depth * r;
       const Capsule sphere{Vec3(0.3 * r, 0.0, r + rc - delta), Vec3::UnitZ(), 0.0, r};
       const Capsule cylinder{Vec3::Zero(), Vec3::UnitX(), 4.0 * r, rc};
-      for (const bool sphere_first : {true, false}) {
-        const ContactGeometry g =
-            sphere_first ? segment_segment(sphere, cylinder) : segment_segment(cylinder, sphere);
-        REQUIRE(g.touching);
-        const double rho_s = r - 0.5 * delta, rho_c = rc - 0.5 * delta;
-        const double reach = r + rc - rho_c;
-        const double half = std::sqrt(reach * reach - rho_s * rho_s);
-        const double exact =
-            2.0 * (reach * half - 0.5 * (half * std::sqrt(rho_s * rho_s + half * half) +
-                                         rho_s * rho_s * std::asinh(half / rho_s)));
-        INFO("r_c/r = " << rc_ratio << ", delta/r = " << depth << ", sphere first "
-                        << sphere_first);
-        CHECK(std::abs(g.line_length - 2.0 * half) < 1e-12 * half);
-        const double bound = std::max(1e-12, 2e-5 * std::pow(depth, 2.5));
-        CHECK(std::abs(g.line_depth_integral / exact - 1.0) < bound);
-        // x0: on the line of centres, r_s - delta/2 from the sphere's centre.
-        const Vec3 x0 = sphere.centre - rho_s * Vec3::UnitZ();
-        CHECK((g.point - x0).norm() < 1e-12 * r);
+      const ContactGeometry of_sphere = segment_segment(sphere, cylinder);
+      for (const int shape : {0, 1, 2, 3}) {
+        // 0: the sphere; 1-3: an end sphere, axis tilted by 0, 0.5 rad along x, 0.5 along y.
+        const double tilt = shape <= 1 ? 0.0 : 0.5;
+        const Vec3 axis = shape == 3 ? Vec3(0.0, std::sin(tilt), std::cos(tilt))
+                                     : Vec3(std::sin(tilt), 0.0, std::cos(tilt));
+        const double h = shape == 0 ? 0.0 : 1.5 * r;
+        const Capsule end{sphere.centre + h * axis, axis, h, r};
+        for (const bool sphere_first : {true, false}) {
+          const ContactGeometry g =
+              sphere_first ? segment_segment(end, cylinder) : segment_segment(cylinder, end);
+          INFO("shape " << shape);
+          CHECK(std::abs(g.line_depth_integral / of_sphere.line_depth_integral - 1.0) < 1e-12);
+          REQUIRE(g.touching);
+          const double rho_s = r - 0.5 * delta, rho_c = rc - 0.5 * delta;
+          const double reach = r + rc - rho_c;
+          const double half = std::sqrt(reach * reach - rho_s * rho_s);
+          const double exact =
+              2.0 * (reach * half - 0.5 * (half * std::sqrt(rho_s * rho_s + half * half) +
+                                           rho_s * rho_s * std::asinh(half / rho_s)));
+          INFO("r_c/r = " << rc_ratio << ", delta/r = " << depth << ", sphere first "
+                          << sphere_first);
+          CHECK(std::abs(g.line_length - 2.0 * half) < 1e-12 * half);
+          const double bound = std::max(1e-12, 2e-5 * std::pow(depth, 2.5));
+          CHECK(std::abs(g.line_depth_integral / exact - 1.0) < bound);
+          // x0: on the line of centres, r_s - delta/2 from the sphere's centre.
+          const Vec3 x0 = sphere.centre - rho_s * Vec3::UnitZ();
+          CHECK((g.point - x0).norm() < 1e-12 * r);
+        }
       }
     }
   }
