@@ -248,6 +248,26 @@ bool crossing_chord(const Capsule& a, double u, double z_a, const Capsule& b, do
   const double sigma_a = cap_a ? 1.0 : (1.0 - along_a) * (1.0 + along_a);
   const double sigma_b = cap_b ? 1.0 : (1.0 - along_b) * (1.0 + along_b);
   if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
+  // Whether the chord [-lambda, lambda] keeps the closed form. A side: the foot (at u, moving
+  // by at most lambda |along|) stays inside the segment. An end: the foot of x0 + lambda m,
+  // z + lambda along, stays beyond the end (it is linear in lambda, so checking both chord
+  // ends suffices).
+  const auto fits = [&](double lambda) {
+    const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
+    const bool a_fits =
+        cap_a ? (u > 0.0 ? z_a - reach_a >= a.half_length : z_a + reach_a <= -a.half_length)
+              : std::abs(u) + reach_a <= a.half_length;
+    const bool b_fits =
+        cap_b ? (w > 0.0 ? z_b - reach_b >= b.half_length : z_b + reach_b <= -b.half_length)
+              : std::abs(w) + reach_b <= b.half_length;
+    return a_fits && b_fits;
+  };
+  // An end sphere whose foot would leave its end at the Hertz estimate of the chord (the
+  // partner lies along the element near its end: the chord crosses the end's plane) is
+  // left to the general path before the iteration (the estimate is the root to leading
+  // order in delta/r, so few chords that would fit are lost; which path a chord takes
+  // changes its result by the 4-point rule's error only).
+  if ((cap_a || cap_b) && !fits(guess)) return false;
   const double radius_sum = a.radius + b.radius;
   // Newton in x = lambda^2 on G(x) = R - sqrt(rho_a^2 + sigma_a x) - sqrt(rho_b^2 + sigma_b x),
   // convex and decreasing: from any start the iterates approach the root monotonically
@@ -264,17 +284,7 @@ bool crossing_chord(const Capsule& a, double u, double z_a, const Capsule& b, do
     if (done) break;
   }
   const double lambda = std::sqrt(x);
-  const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
-  // A side: the foot (at u, moving by at most reach) stays inside the segment. An end: the
-  // foot of x0 + lambda m, z + lambda along, stays beyond the end for |lambda| <= lambda
-  // (it is linear in lambda, so checking both chord ends suffices).
-  const bool a_fits =
-      cap_a ? (u > 0.0 ? z_a - reach_a >= a.half_length : z_a + reach_a <= -a.half_length)
-            : std::abs(u) + reach_a <= a.half_length;
-  const bool b_fits =
-      cap_b ? (w > 0.0 ? z_b - reach_b >= b.half_length : z_b + reach_b <= -b.half_length)
-            : std::abs(w) + reach_b <= b.half_length;
-  if (!(a_fits && b_fits)) return false;
+  if (!fits(lambda)) return false;
   double integral = 0.0;
   for (int k = 0; k < 2; ++k) {
     for (const double side : {-1.0, 1.0}) {
