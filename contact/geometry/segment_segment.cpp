@@ -191,7 +191,16 @@ struct ChordFunction {
   // lambda > 0 with g(direction * lambda) = 0, by Newton's method kept inside a bracket.
   // Started outside the interval (g < 0), Newton on a concave function approaches the
   // root monotonically from outside; bisection covers the flat parts (parallel overlap).
-  double root(double direction, double guess, double outside, double tolerance) const {
+  // It stops when a step is below tolerance, or when a Newton step from outside is so
+  // small that the next one would be: the error after a step of size s from lambda is at
+  // most max|g''| / (2 |g'(lambda)|) s^2, with |g''| <= 1/rho_a + 1/rho_b <= 2/rho_min (each
+  // distance along the chord is at least rho = r - delta/2 from its axis, whose curvature it
+  // bounds) and |g'(lambda)| >= delta/lambda outside the root (g concave, g(0) = delta), so at
+  // most lambda s^2 / (rho_min delta): below tolerance / 10 when
+  // lambda s^2 <= quadratic_stop = tolerance rho_min delta / 10. This saves the evaluation
+  // that only confirms convergence.
+  double root(double direction, double guess, double outside, double tolerance,
+              double quadratic_stop) const {
     double inside_bound = 0.0, outside_bound = outside;
     double lambda = std::min(guess, outside);
     for (int iteration = 0; iteration < 80; ++iteration) {
@@ -205,12 +214,12 @@ struct ChordFunction {
         outside_bound = lambda;
       }
       double next = slope < 0.0 ? lambda - g / slope : -1.0;
-      if (!(next >= inside_bound && next <= outside_bound)) {
-        next = 0.5 * (inside_bound + outside_bound);
-      }
+      const bool newton = next >= inside_bound && next <= outside_bound;
+      if (!newton) next = 0.5 * (inside_bound + outside_bound);
       const double step = std::abs(next - lambda);
+      const bool converging = newton && g < 0.0 && step * step * lambda <= quadratic_stop;
       lambda = next;
-      if (step <= tolerance || outside_bound - inside_bound <= tolerance) break;
+      if (step <= tolerance || outside_bound - inside_bound <= tolerance || converging) break;
     }
     return lambda;
   }
@@ -496,8 +505,10 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
       // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
       // steps from any start (quadratic convergence).
       const double tolerance = 1e-12 * radius_sum;
-      chord.forward = depth.root(+1.0, guess, outside, tolerance);
-      chord.backward = depth.root(-1.0, guess, outside, tolerance);
+      const double rho_min = std::min(a.radius, b.radius) - 0.5 * g.overlap;
+      const double quadratic_stop = 0.1 * tolerance * rho_min * g.overlap;
+      chord.forward = depth.root(+1.0, guess, outside, tolerance, quadratic_stop);
+      chord.backward = depth.root(-1.0, guess, outside, tolerance, quadratic_stop);
       double moment = 0.0;
       depth.integrate(chord.backward, chord.forward, chord.integral, moment);
       chord.centre =
