@@ -54,48 +54,76 @@ inline Vec3 any_perpendicular(const Vec3& n) {
   return n.cross(helper).normalized();
 }
 
+/// The parts of K that do not depend on the cap weights (the normal, the axes, the radii):
+/// set up once per contact, evaluated at the cap weights of x0 and, when they differ, of the
+/// contact point (relative_curvature below, the same arithmetic in the same order).
+struct CurvatureFrame {
+  double k_i = 0.0, k_j = 0.0, k_sum = 0.0;
+  double a_i = 0.0, a_j = 0.0;                        // axis.n
+  double pi1 = 0.0, pi2 = 0.0, pj1 = 0.0, pj2 = 0.0;  // axis projections on e1, e2
+  double cross_n = 0.0;                               // (axis_i x axis_j).n
+  Vec3 e1 = Vec3::UnitX(), e2 = Vec3::UnitY();        // tangent basis
+
+  CurvatureFrame(const Vec3& normal, const Vec3& axis_i, double radius_i, const Vec3& axis_j,
+                 double radius_j) {
+    k_i = 1.0 / radius_i;
+    k_j = 1.0 / radius_j;
+    k_sum = k_i + k_j;
+    a_i = axis_i.dot(normal);
+    a_j = axis_j.dot(normal);
+    const Vec3 p_i = axis_i - a_i * normal, p_j = axis_j - a_j * normal;
+    e1 = any_perpendicular(normal);
+    e2 = normal.cross(e1);
+    pi1 = p_i.dot(e1);
+    pi2 = p_i.dot(e2);
+    pj1 = p_j.dot(e1);
+    pj2 = p_j.dot(e2);
+    cross_n = axis_i.cross(axis_j).dot(normal);
+  }
+
+  /// K at cap weights w_i, w_j; with_direction = false leaves major_direction at its
+  /// default (for the second evaluation, which needs min and max only).
+  RelativeCurvature at(double cap_weight_i, double cap_weight_j, bool with_direction = true) const {
+    // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
+    const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
+    const double m11 = c_i * pi1 * pi1 + c_j * pj1 * pj1;
+    const double m22 = c_i * pi2 * pi2 + c_j * pj2 * pj2;
+    const double m12 = c_i * pi1 * pi2 + c_j * pj1 * pj2;
+    const double spread = std::sqrt((m11 - m22) * (m11 - m22) + 4.0 * m12 * m12);
+
+    // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
+    // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
+    const double trace_gap =
+        cap_weight_i * k_i + c_i * a_i * a_i + cap_weight_j * k_j + c_j * a_j * a_j;
+    const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
+
+    RelativeCurvature k;
+    k.max = k_sum - 0.5 * (m11 + m22 - spread);   // >= k_sum/2 > 0
+    k.min = std::clamp(det / k.max, 0.0, k.max);  // round-off can push it past max at q = 1
+    if (!with_direction) return k;
+    // Eigenvector of M's largest eigenvalue mu = (m11 + m22 + spread)/2: (m12, mu - m11) or
+    // (mu - m22, m12), whichever is longer (the other can vanish). M ~ 0 or isotropic
+    // (every direction is principal): e1, by the fixed rule of any_perpendicular.
+    const double mu = 0.5 * (m11 + m22 + spread);
+    const double x1 = m12, y1 = mu - m11, x2 = mu - m22, y2 = m12;
+    const double n1 = x1 * x1 + y1 * y1, n2 = x2 * x2 + y2 * y2;
+    if (std::max(n1, n2) > 1e-30 * k_sum * k_sum) {
+      k.major_direction = n1 >= n2 ? Vec3((x1 * e1 + y1 * e2) / std::sqrt(n1))
+                                   : Vec3((x2 * e1 + y2 * e2) / std::sqrt(n2));
+    } else {
+      k.major_direction = e1;
+    }
+    return k;
+  }
+};
+
 /// K of two capsule surfaces (radii r_i, r_j, unit axes, cap weights w) at a contact
 /// point with unit normal n. Written so that no difference of nearly equal numbers
 /// appears in det K: for near-parallel cylinders min ~ sin^2(theta)/r stays accurate.
 inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis_i, double radius_i,
                                             double cap_weight_i, const Vec3& axis_j,
                                             double radius_j, double cap_weight_j) {
-  const double k_i = 1.0 / radius_i, k_j = 1.0 / radius_j, k_sum = k_i + k_j;
-  // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
-  const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
-  const double a_i = axis_i.dot(normal), a_j = axis_j.dot(normal);
-  const Vec3 p_i = axis_i - a_i * normal, p_j = axis_j - a_j * normal;
-
-  const Vec3 e1 = any_perpendicular(normal), e2 = normal.cross(e1);
-  const double pi1 = p_i.dot(e1), pi2 = p_i.dot(e2), pj1 = p_j.dot(e1), pj2 = p_j.dot(e2);
-  const double m11 = c_i * pi1 * pi1 + c_j * pj1 * pj1;
-  const double m22 = c_i * pi2 * pi2 + c_j * pj2 * pj2;
-  const double m12 = c_i * pi1 * pi2 + c_j * pj1 * pj2;
-  const double spread = std::sqrt((m11 - m22) * (m11 - m22) + 4.0 * m12 * m12);
-
-  // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
-  // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
-  const double trace_gap =
-      cap_weight_i * k_i + c_i * a_i * a_i + cap_weight_j * k_j + c_j * a_j * a_j;
-  const double cross_n = axis_i.cross(axis_j).dot(normal);
-  const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
-
-  RelativeCurvature k;
-  k.max = k_sum - 0.5 * (m11 + m22 - spread);   // >= k_sum/2 > 0
-  k.min = std::clamp(det / k.max, 0.0, k.max);  // round-off can push it past max at q = 1
-  // Eigenvector of M's largest eigenvalue mu = (m11 + m22 + spread)/2: (m12, mu - m11) or
-  // (mu - m22, m12), whichever is longer (the other can vanish). M ~ 0 or isotropic
-  // (every direction is principal): e1, by the fixed rule of any_perpendicular.
-  const double mu = 0.5 * (m11 + m22 + spread);
-  const double x1 = m12, y1 = mu - m11, x2 = mu - m22, y2 = m12;
-  const double n1 = x1 * x1 + y1 * y1, n2 = x2 * x2 + y2 * y2;
-  if (std::max(n1, n2) > 1e-30 * k_sum * k_sum) {
-    k.major_direction = n1 >= n2 ? Vec3((x1 * e1 + y1 * e2) / std::sqrt(n1))
-                                 : Vec3((x2 * e1 + y2 * e2) / std::sqrt(n2));
-  } else {
-    k.major_direction = e1;
-  }
-  return k;
+  return CurvatureFrame(normal, axis_i, radius_i, axis_j, radius_j).at(cap_weight_i, cap_weight_j);
 }
 
 }  // namespace fiberdem

@@ -477,8 +477,9 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     const double z_a = (x0 - a.centre).dot(a.axis), z_b = (x0 - b.centre).dot(b.axis);
     const double w_a = cap_weight(z_a, a.half_length, a.radius);
     const double w_b = cap_weight(z_b, b.half_length, b.radius);
-    const RelativeCurvature k0 =
-        relative_curvature(g.normal, a.axis, a.radius, w_a, b.axis, b.radius, w_b);
+    // The weight-independent part of K, shared by its evaluation at x0 and at the point.
+    const CurvatureFrame frame(g.normal, a.axis, a.radius, b.axis, b.radius);
+    const RelativeCurvature k0 = frame.at(w_a, w_b);
     // One chord, along direction m with curvature k_m there: closed form for a crossing
     // inside both cylinders, else the bracketed search and the piecewise quadrature.
     const auto chord_along = [&](const Vec3& m, double k_m) {
@@ -550,8 +551,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);
     const RelativeCurvature k = g.cap_weight_i == w_a && g.cap_weight_j == w_b
                                     ? k0
-                                    : relative_curvature(g.normal, a.axis, a.radius, g.cap_weight_i,
-                                                         b.axis, b.radius, g.cap_weight_j);
+                                    : frame.at(g.cap_weight_i, g.cap_weight_j, false);
     g.curvature_min = k.min;
     g.curvature_max = k.max;
   }
