@@ -120,7 +120,6 @@ struct AxisDistance {
   static double value(const double* q, double lambda) {
     return std::max(0.0, q[0] + lambda * (q[1] + lambda * q[2]));
   }
-  double distance(double lambda) const { return std::sqrt(value(piece(lambda), lambda)); }
   // The distance and its derivative in lambda (0 where the distance is 0).
   double distance(double lambda, double& slope) const {
     const double* q = piece(lambda);
@@ -145,10 +144,6 @@ struct ChordFunction {
     const double d_a = da.distance(lambda, slope_a), d_b = db.distance(lambda, slope_b);
     g = radius_sum - d_a - d_b;
     slope = -slope_a - slope_b;
-  }
-
-  double depth(double lambda) const {
-    return std::max(0.0, radius_sum - da.distance(lambda) - db.distance(lambda));
   }
 
   // Integral of g over [-backward, forward] and its first moment, by 4-point
@@ -177,10 +172,14 @@ struct ChordFunction {
       const double mid = 0.5 * (cuts[piece] + cuts[piece + 1]);
       const double half = 0.5 * (cuts[piece + 1] - cuts[piece]);
       if (!(half > 0.0)) continue;
+      // The quadratics of this piece, from its middle (every node is inside the piece).
+      const double* qa = da.piece(mid);
+      const double* qb = db.piece(mid);
       for (int k = 0; k < 2; ++k) {
         for (const double side : {-1.0, 1.0}) {
           const double lambda = mid + side * half * kGaussNodes[k];
-          const double g = depth(lambda);
+          const double g = std::max(0.0, radius_sum - std::sqrt(AxisDistance::value(qa, lambda)) -
+                                             std::sqrt(AxisDistance::value(qb, lambda)));
           integral += half * kGaussWeights[k] * g;
           moment += half * kGaussWeights[k] * g * lambda;
         }
