@@ -482,7 +482,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     // One chord, along direction m with curvature k_m there: closed form for a crossing
     // inside both cylinders, else the bracketed search and the piecewise quadrature.
     const auto chord_along = [&](const Vec3& m, double k_m) {
-      // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_m).
+      // First guess: the Hertz ellipse's reach, sqrt(2 delta / K_m).
       const double hertz_reach = k_m > 0.0 ? std::sqrt(2.0 * g.overlap / k_m) : 0.0;
       Chord chord;
       // Each body a sphere or touched on its cylinder side (the foot inside its segment,
@@ -501,7 +501,11 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
       // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
       const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
                                       (x0 - b.centre).norm() + b.half_length + b.radius);
-      const double guess = hertz_reach > 0.0 ? 1.2 * hertz_reach : outside;
+      // The general search starts there too: measured on case (a), starting at 1.0 of it
+      // costs fewer evaluations than at 0.9, 1.05 or 1.2 (session 4's choice, which started
+      // outside more often; the first step from inside lands outside, after which the
+      // iterates approach the root monotonically).
+      const double guess = hertz_reach > 0.0 ? hertz_reach : outside;
       // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
       // steps from any start (quadratic convergence).
       const double tolerance = 1e-12 * radius_sum;

@@ -140,17 +140,20 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
   }
   // Bounds from the 4-point rule's error. Inside a piece the depth is a sum of square roots
   // of quadratics in lambda whose scale is ~r, over a chord of length ~sqrt(delta r): the
-  // rule's error grows as a power of delta/r. The fit below (the largest error per quarter
-  // decade of delta/r) gives p = 3.16 (depth integral), 3.79 (point), 3.09 (force), 3.16
-  // (stiffness), 3.57 (cap weight), 3.47 (curvature); the worst measured values at
-  // delta <= 0.2 r are 3.3e-4, 4.3e-5 r, 5.3e-6, 5.3e-6, 3.4e-5, 3.6e-5/r. Each bound is
-  // C (delta/r)^3 (p = 3 covers every fitted exponent at the small overlaps, where the
-  // steeper fits would be looser) with C three times the smallest constant covering all
-  // 20 000 samples (measured 0.048, 0.0056, 0.0021, 0.0021, 0.0086, 0.014), plus round-off:
-  // the depth is a difference of terms ~r, so a quantity made from it has a relative
-  // round-off of ~1e-16 r/delta per term, taken as max(1e-12, 1e-15 r/delta) (measured at
-  // most 5.7e-12 at delta = 7.5e-5 r, below that floor). The closed-form paths (chord ends,
-  // the isotropic sphere shortcut) are at that floor: line_length 9.8e-13 (bound 1e-9).
+  // rule's error grows as a power of delta/r. The fit printed below (through the largest
+  // error per quarter decade of delta/r) gave, for session 4's code (every chord not a
+  // crossing by the 4-point rule over each piece), p = 3.16 (depth integral), 3.79 (point),
+  // 3.09 (force), 3.16 (stiffness), 3.57 (cap weight), 3.47 (curvature), the worst values
+  // at delta <= 0.2 r being 3.3e-4, 4.3e-5 r, 5.3e-6, 5.3e-6, 3.4e-5, 3.6e-5/r. Each bound
+  // is C (delta/r)^3 (p = 3 is below every fitted exponent: the bound is tightest where the
+  // errors are largest) with C three times the smallest constant covering all 20 000
+  // samples then (0.048, 0.0056, 0.0021, 0.0021, 0.0086, 0.014), plus round-off: the depth
+  // is a difference of terms ~r, so a quantity made from it has a relative round-off of
+  // ~1e-16 r/delta per term, taken as max(1e-12, 1e-15 r/delta) (measured at most 5.7e-12
+  // at delta = 7.5e-5 r, below that floor). The end-sphere closed form (4-point rule on
+  // each half of the chord, not over the whole) lowered the worst depth integral to 1.8e-4
+  // (p 3.05); the largest error/bound is 0.36 (curvature). The chord ends are solved to
+  // round-off on every path: line_length 1.1e-12 (bound 1e-9).
   struct Bound {
     const char* name;
     const std::vector<double>* error;
@@ -192,7 +195,7 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
   // rho^-20), measured 1.9e-14, far below every bound here.
   CHECK(oracle_error < 1e-12);
   // The chord ends are Newton roots stopped at 1e-12 (r_i + r_j), so line_length agrees
-  // with the bisected ends to ~1e-12 (measured 9.8e-13); 1e-9 leaves room for round-off
+  // with the bisected ends to ~1e-12 (measured 1.1e-12); 1e-9 leaves room for round-off
   // in the isotropic blend only.
   CHECK(worst_length < 1e-9);
   CHECK(worst_ratio < 1.0);
