@@ -120,7 +120,6 @@ struct AxisDistance {
   static double value(const double* q, double lambda) {
     return std::max(0.0, q[0] + lambda * (q[1] + lambda * q[2]));
   }
-  double distance(double lambda) const { return std::sqrt(value(piece(lambda), lambda)); }
   // The distance and its derivative in lambda (0 where the distance is 0).
   double distance(double lambda, double& slope) const {
     const double* q = piece(lambda);
@@ -145,10 +144,6 @@ struct ChordFunction {
     const double d_a = da.distance(lambda, slope_a), d_b = db.distance(lambda, slope_b);
     g = radius_sum - d_a - d_b;
     slope = -slope_a - slope_b;
-  }
-
-  double depth(double lambda) const {
-    return std::max(0.0, radius_sum - da.distance(lambda) - db.distance(lambda));
   }
 
   // Integral of g over [-backward, forward] and its first moment, by 4-point
@@ -177,10 +172,14 @@ struct ChordFunction {
       const double mid = 0.5 * (cuts[piece] + cuts[piece + 1]);
       const double half = 0.5 * (cuts[piece + 1] - cuts[piece]);
       if (!(half > 0.0)) continue;
+      // The quadratics of this piece, from its middle (every node is inside the piece).
+      const double* qa = da.piece(mid);
+      const double* qb = db.piece(mid);
       for (int k = 0; k < 2; ++k) {
         for (const double side : {-1.0, 1.0}) {
           const double lambda = mid + side * half * kGaussNodes[k];
-          const double g = depth(lambda);
+          const double g = std::max(0.0, radius_sum - std::sqrt(AxisDistance::value(qa, lambda)) -
+                                             std::sqrt(AxisDistance::value(qb, lambda)));
           integral += half * kGaussWeights[k] * g;
           moment += half * kGaussWeights[k] * g * lambda;
         }
@@ -191,7 +190,16 @@ struct ChordFunction {
   // lambda > 0 with g(direction * lambda) = 0, by Newton's method kept inside a bracket.
   // Started outside the interval (g < 0), Newton on a concave function approaches the
   // root monotonically from outside; bisection covers the flat parts (parallel overlap).
-  double root(double direction, double guess, double outside, double tolerance) const {
+  // It stops when a step is below tolerance, or when a Newton step from outside is so
+  // small that the next one would be: the error after a step of size s from lambda is at
+  // most max|g''| / (2 |g'(lambda)|) s^2, with |g''| <= 1/rho_a + 1/rho_b <= 2/rho_min (each
+  // distance along the chord is at least rho = r - delta/2 from its axis, whose curvature it
+  // bounds) and |g'(lambda)| >= delta/lambda outside the root (g concave, g(0) = delta), so at
+  // most lambda s^2 / (rho_min delta): below tolerance / 10 when
+  // lambda s^2 <= quadratic_stop = tolerance rho_min delta / 10. This saves the evaluation
+  // that only confirms convergence.
+  double root(double direction, double guess, double outside, double tolerance,
+              double quadratic_stop) const {
     double inside_bound = 0.0, outside_bound = outside;
     double lambda = std::min(guess, outside);
     for (int iteration = 0; iteration < 80; ++iteration) {
@@ -205,12 +213,12 @@ struct ChordFunction {
         outside_bound = lambda;
       }
       double next = slope < 0.0 ? lambda - g / slope : -1.0;
-      if (!(next >= inside_bound && next <= outside_bound)) {
-        next = 0.5 * (inside_bound + outside_bound);
-      }
+      const bool newton = next >= inside_bound && next <= outside_bound;
+      if (!newton) next = 0.5 * (inside_bound + outside_bound);
       const double step = std::abs(next - lambda);
+      const bool converging = newton && g < 0.0 && step * step * lambda <= quadratic_stop;
       lambda = next;
-      if (step <= tolerance || outside_bound - inside_bound <= tolerance) break;
+      if (step <= tolerance || outside_bound - inside_bound <= tolerance || converging) break;
     }
     return lambda;
   }
@@ -224,22 +232,50 @@ struct Chord {
 
 // The common case, done in closed form: two cylinder sides crossing, the chord inside
 // both cylinders, or a sphere (an end sphere of a fiber: the joint sphere of
-// contact/joint_contacts.h, a single-element sphere) against a cylinder side. Then x0 is on the
-// common perpendicular, the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
-// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2 of
-// the angle between m and the axis), and the general search would find the same chord (its depth
-// function is this one wherever the feet on both axes stay inside the segments). Returns false when
-// the chord would leave a cylinder: the general path takes over.
-bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, double overlap,
-                    const Vec3& m, double guess, Chord& chord) {
+// contact/joint_contacts.h, a single-element sphere) against a cylinder side, or a capsule
+// touching with its end sphere only (P or Q at an end E of its axis, e.g. the element across
+// a joint, and the foot of the whole chord on that axis clamped at E: the depth in it is
+// r - |X - E|, a sphere's). Then x0 is on the common perpendicular (or on the line from the
+// end point), the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
+// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2
+// of the angle between m and the axis, 1 for a sphere), and the general search would find the
+// same chord (its depth function is this one wherever the feet on both axes stay inside the
+// segments, or clamped at the touching end). z_a, z_b: axial coordinates of x0 on each axis.
+// Returns false when the chord would leave a cylinder (or an end sphere's foot would leave
+// its end): the general path takes over.
+bool crossing_chord(const Capsule& a, double u, double z_a, const Capsule& b, double w, double z_b,
+                    double overlap, const Vec3& m, double guess, Chord& chord) {
   const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
   // A sphere's distance grows as sqrt(rho^2 + lambda^2) along any chord normal to n
-  // (sigma = 1), and it has no foot that could leave a segment (along = 0).
+  // (sigma = 1), and it has no foot that could leave a segment (along = 0). So does an end
+  // sphere's while the foot stays at its end.
   const double along_a = a.half_length > 0.0 ? m.dot(a.axis) : 0.0;
   const double along_b = b.half_length > 0.0 ? m.dot(b.axis) : 0.0;
-  const double sigma_a = (1.0 - along_a) * (1.0 + along_a);
-  const double sigma_b = (1.0 - along_b) * (1.0 + along_b);
+  const bool cap_a = a.half_length > 0.0 && std::abs(u) == a.half_length;
+  const bool cap_b = b.half_length > 0.0 && std::abs(w) == b.half_length;
+  const double sigma_a = cap_a ? 1.0 : (1.0 - along_a) * (1.0 + along_a);
+  const double sigma_b = cap_b ? 1.0 : (1.0 - along_b) * (1.0 + along_b);
   if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
+  // Whether the chord [-lambda, lambda] keeps the closed form. A side: the foot (at u, moving
+  // by at most lambda |along|) stays inside the segment. An end: the foot of x0 + lambda m,
+  // z + lambda along, stays beyond the end (it is linear in lambda, so checking both chord
+  // ends suffices).
+  const auto fits = [&](double lambda) {
+    const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
+    const bool a_fits =
+        cap_a ? (u > 0.0 ? z_a - reach_a >= a.half_length : z_a + reach_a <= -a.half_length)
+              : std::abs(u) + reach_a <= a.half_length;
+    const bool b_fits =
+        cap_b ? (w > 0.0 ? z_b - reach_b >= b.half_length : z_b + reach_b <= -b.half_length)
+              : std::abs(w) + reach_b <= b.half_length;
+    return a_fits && b_fits;
+  };
+  // An end sphere whose foot would leave its end at the Hertz estimate of the chord (the
+  // partner lies along the element near its end: the chord crosses the end's plane) is
+  // left to the general path before the iteration (the estimate is the root to leading
+  // order in delta/r, so few chords that would fit are lost; which path a chord takes
+  // changes its result by the 4-point rule's error only).
+  if ((cap_a || cap_b) && !fits(guess)) return false;
   const double radius_sum = a.radius + b.radius;
   // Newton in x = lambda^2 on G(x) = R - sqrt(rho_a^2 + sigma_a x) - sqrt(rho_b^2 + sigma_b x),
   // convex and decreasing: from any start the iterates approach the root monotonically
@@ -256,8 +292,7 @@ bool crossing_chord(const Capsule& a, double u, const Capsule& b, double w, doub
     if (done) break;
   }
   const double lambda = std::sqrt(x);
-  const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
-  if (std::abs(u) + reach_a > a.half_length || std::abs(w) + reach_b > b.half_length) return false;
+  if (!fits(lambda)) return false;
   double integral = 0.0;
   for (int k = 0; k < 2; ++k) {
     for (const double side : {-1.0, 1.0}) {
@@ -438,34 +473,46 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
   g.point = x0;
   if (g.touching) {
     // The chord through x0 along the weakest relative curvature (cap weights taken at x0).
-    const double w_a = cap_weight((x0 - a.centre).dot(a.axis), a.half_length, a.radius);
-    const double w_b = cap_weight((x0 - b.centre).dot(b.axis), b.half_length, b.radius);
-    const RelativeCurvature k0 =
-        relative_curvature(g.normal, a.axis, a.radius, w_a, b.axis, b.radius, w_b);
+    const double z_a = (x0 - a.centre).dot(a.axis), z_b = (x0 - b.centre).dot(b.axis);
+    const double w_a = cap_weight(z_a, a.half_length, a.radius);
+    const double w_b = cap_weight(z_b, b.half_length, b.radius);
+    // The weight-independent part of K, shared by its evaluation at x0 and at the point.
+    const CurvatureFrame frame(g.normal, a.axis, a.radius, b.axis, b.radius);
+    const RelativeCurvature k0 = frame.at(w_a, w_b);
     // One chord, along direction m with curvature k_m there: closed form for a crossing
     // inside both cylinders, else the bracketed search and the piecewise quadrature.
     const auto chord_along = [&](const Vec3& m, double k_m) {
-      // First guess: a little beyond the Hertz ellipse, sqrt(2 delta / K_m).
+      // First guess: the Hertz ellipse's reach, sqrt(2 delta / K_m).
       const double hertz_reach = k_m > 0.0 ? std::sqrt(2.0 * g.overlap / k_m) : 0.0;
       Chord chord;
       // Each body a sphere or touched on its cylinder side (the foot inside its segment,
       // no cap weight): the depth along the chord is sqrt-of-quadratic on both.
-      const bool side_a = a.half_length == 0.0 || (std::abs(ax.u) < a.half_length && w_a == 0.0);
-      const bool side_b = b.half_length == 0.0 || (std::abs(ax.w) < b.half_length && w_b == 0.0);
+      // Or touched with an end sphere only (P or Q at an end): crossing_chord checks that
+      // the foot stays there.
+      const bool side_a = a.half_length == 0.0 || std::abs(ax.u) == a.half_length ||
+                          (std::abs(ax.u) < a.half_length && w_a == 0.0);
+      const bool side_b = b.half_length == 0.0 || std::abs(ax.w) == b.half_length ||
+                          (std::abs(ax.w) < b.half_length && w_b == 0.0);
       if (side_a && side_b && hertz_reach > 0.0 &&
-          crossing_chord(a, ax.u, b, ax.w, g.overlap, m, hertz_reach, chord)) {
+          crossing_chord(a, ax.u, z_a, b, ax.w, z_b, g.overlap, m, hertz_reach, chord)) {
         return chord;
       }
       const ChordFunction depth(a, b, x0, m);
       // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
       const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
                                       (x0 - b.centre).norm() + b.half_length + b.radius);
-      const double guess = hertz_reach > 0.0 ? 1.2 * hertz_reach : outside;
+      // The general search starts there too: measured on case (a), starting at 1.0 of it
+      // costs fewer evaluations than at 0.9, 1.05 or 1.2 (session 4's choice, which started
+      // outside more often; the first step from inside lands outside, after which the
+      // iterates approach the root monotonically).
+      const double guess = hertz_reach > 0.0 ? hertz_reach : outside;
       // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
       // steps from any start (quadratic convergence).
       const double tolerance = 1e-12 * radius_sum;
-      chord.forward = depth.root(+1.0, guess, outside, tolerance);
-      chord.backward = depth.root(-1.0, guess, outside, tolerance);
+      const double rho_min = std::min(a.radius, b.radius) - 0.5 * g.overlap;
+      const double quadratic_stop = 0.1 * tolerance * rho_min * g.overlap;
+      chord.forward = depth.root(+1.0, guess, outside, tolerance, quadratic_stop);
+      chord.backward = depth.root(-1.0, guess, outside, tolerance, quadratic_stop);
       double moment = 0.0;
       depth.integrate(chord.backward, chord.forward, chord.integral, moment);
       chord.centre =
@@ -507,8 +554,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);
     const RelativeCurvature k = g.cap_weight_i == w_a && g.cap_weight_j == w_b
                                     ? k0
-                                    : relative_curvature(g.normal, a.axis, a.radius, g.cap_weight_i,
-                                                         b.axis, b.radius, g.cap_weight_j);
+                                    : frame.at(g.cap_weight_i, g.cap_weight_j, false);
     g.curvature_min = k.min;
     g.curvature_max = k.max;
   }

@@ -1,18 +1,22 @@
-// The contact chord (segment_segment steps 3-4) against the session-3 implementation kept
-// in geometry_reference.cpp: the production code evaluates the depth along the chord from
-// precomputed scalar quadratics and takes other shortcuts that must not change the
-// physics beyond round-off. Random touching pairs of element-like capsules (half length
-// 0-2.4 r, as the paper's elements: 1.5 r), with every contact pattern, joints
-// (an end of b at an end of a), near-parallel pairs and deep and shallow overlaps.
+// The contact chord (segment_segment steps 3-4) against an independent oracle written from
+// its definition (chord_oracle.h: bisection for the ends, a fine composite Gauss rule for
+// the integrals, the curvature tensor diagonalised). Random touching pairs of element-like
+// capsules (half length 0-2.4 r, as the paper's elements: 1.5 r), with every contact
+// pattern, joints (an end of b at an end of a), spheres on cylinder sides, near-parallel
+// pairs and deep and shallow overlaps.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
+#include <sstream>
+#include <vector>
 
 #include "contact/geometry/segment_segment.h"
 #include "contact/laws/kidokoro_normal.h"
-#include "tests/contact/geometry_reference.h"
+#include "tests/contact/chord_oracle.h"
 
 using namespace fiberdem;
 
@@ -28,9 +32,46 @@ double relative(double a, double b) {
   return scale > 0.0 ? std::abs(a - b) / scale : 0.0;
 }
 
+// Round-off floor of a quantity made from the depth at overlap x = delta/r (see the bounds).
+double round_off(double x) {
+  return std::max(1e-12, 1e-15 / x);
+}
+
+// The power law C x^p through the largest error per bin of x (a quarter decade wide),
+// by least squares in log-log over the bins whose largest error is above round-off
+// (1e-11), then C as the smallest constant that covers every sample's error above its
+// round-off floor (see the bounds below): printed with the bounds, which it justifies.
+struct PowerFit {
+  double p = 0.0, c = 0.0;
+};
+
+PowerFit fit_power(const std::vector<double>& x, const std::vector<double>& error) {
+  std::map<int, double> worst;  // bin index floor(4 log10 x) -> largest error in it
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const int bin = static_cast<int>(std::floor(4.0 * std::log10(x[i])));
+    worst[bin] = std::max(worst[bin], error[i]);
+  }
+  double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (const auto& [bin, e] : worst) {
+    if (e < 1e-11) continue;
+    const double lx = (bin + 0.5) / 4.0, ly = std::log10(e);
+    n += 1.0;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  PowerFit fit;
+  if (n < 2.0) return fit;
+  fit.p = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    fit.c = std::max(fit.c, (error[i] - round_off(x[i])) / std::pow(x[i], fit.p));
+  return fit;
+}
+
 }  // namespace
 
-TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to round-off",
+TEST_CASE("segment_segment: the chord agrees with its definition",
           "[contact][segment_segment][chord]") {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), uniform(0.0, 1.0);
@@ -39,9 +80,10 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
   material.youngs_modulus_i = material.youngs_modulus_j = 1e7;
   material.poisson_ratio_i = material.poisson_ratio_j = 0.3;
   const KidokoroNormal law{KidokoroNormal::Params(material)};
-  int touching = 0, line_branch = 0, side_side = 0, end_side = 0, end_end = 0;
-  double worst_length = 0.0, worst_integral = 0.0, worst_point = 0.0, worst_force = 0.0,
-         worst_stiffness = 0.0, worst_curvature = 0.0;
+  int touching = 0, line_branch = 0, side_side = 0, end_side = 0, end_end = 0, sphere_side = 0;
+  double worst_length = 0.0, oracle_error = 0.0;
+  // Per sample: delta/r and the differences from the oracle (relative, or in units of r).
+  std::vector<double> depth, integral, point, force, stiffness, weight, curvature;
   while (touching < 20000) {
     const int kind = touching % 4;
     const double ha = uniform(rng) < 0.05 ? 0.0 : (kind == 0 ? 1.5 * r : 2.4 * r * uniform(rng));
@@ -59,56 +101,104 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
       b.axis = (a.axis + std::pow(10.0, -9.0 + 8.0 * uniform(rng)) * random_unit(rng)).normalized();
     }
     const ContactGeometry g = segment_segment(a, b);
-    const ContactGeometry o = reference::segment_segment(a, b);
-    REQUIRE(g.touching == o.touching);
     if (!g.touching || g.overlap > 0.2 * r) continue;
-    // A sphere against a cylinder side takes the closed-form chord since session 4, which
-    // the session-3 code did not have (its general path differs from it by its own
-    // quadrature error): tested against the exact integral below.
-    const bool sphere_side = (a.half_length == 0.0 && std::abs(g.t) < 1.0) ||
-                             (b.half_length == 0.0 && std::abs(g.s) < 1.0);
-    if (sphere_side) continue;
     ++touching;
     side_side += g.pattern == ContactPattern::side_side;
     end_side += g.pattern == ContactPattern::end_side;
     end_end += g.pattern == ContactPattern::end_end;
-    // Step 1 (closest points, normal, overlap) is unchanged: the same bits.
-    REQUIRE(g.overlap == o.overlap);
-    REQUIRE(g.normal == o.normal);
-    REQUIRE(g.pattern == o.pattern);
+    sphere_side += (a.half_length == 0.0 && std::abs(g.t) < 1.0) ||
+                   (b.half_length == 0.0 && std::abs(g.s) < 1.0);
+    const Vec3 p = axis_point(a, g.s);
+    const oracle::Chord o = oracle::contact_chord(a, b, p, g.normal, g.overlap);
+    if (touching % 10 == 0) {
+      // The oracle's own error: the same with twice as many sub-intervals.
+      const oracle::Chord fine = oracle::contact_chord(a, b, p, g.normal, g.overlap, 32);
+      oracle_error =
+          std::max({oracle_error, relative(o.line_depth_integral, fine.line_depth_integral),
+                    (o.point - fine.point).norm() / r});
+    }
     worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
-    worst_integral =
-        std::max(worst_integral, relative(g.line_depth_integral, o.line_depth_integral));
-    worst_point = std::max(worst_point, (g.point - o.point).norm() / r);
-    worst_curvature = std::max({worst_curvature, std::abs(g.curvature_min - o.curvature_min) * r,
-                                std::abs(g.curvature_max - o.curvature_max) * r});
-    const NormalForce f = law.force(g), fo = law.force(o);
+    ContactGeometry exact = g;
+    exact.line_length = o.line_length;
+    exact.line_depth_integral = o.line_depth_integral;
+    exact.point = o.point;
+    exact.cap_weight_i = o.cap_weight_i;
+    exact.cap_weight_j = o.cap_weight_j;
+    exact.curvature_min = o.curvature_min;
+    exact.curvature_max = o.curvature_max;
+    const NormalForce f = law.force(g), fo = law.force(exact);
     line_branch += fo.line_contact;
-    worst_force = std::max(worst_force, relative(f.force, fo.force));
-    worst_stiffness = std::max(worst_stiffness, relative(f.stiffness, fo.stiffness));
+    depth.push_back(g.overlap / r);
+    integral.push_back(relative(g.line_depth_integral, o.line_depth_integral));
+    point.push_back((g.point - o.point).norm() / r);
+    force.push_back(relative(f.force, fo.force));
+    stiffness.push_back(relative(f.stiffness, fo.stiffness));
+    weight.push_back(std::max(std::abs(g.cap_weight_i - o.cap_weight_i),
+                              std::abs(g.cap_weight_j - o.cap_weight_j)));
+    curvature.push_back(std::max(std::abs(g.curvature_min - o.curvature_min) * r,
+                                 std::abs(g.curvature_max - o.curvature_max) * r));
   }
-  INFO("worst relative differences: line_length "
-       << worst_length << ", depth integral " << worst_integral << ", point/r " << worst_point
-       << ", curvature*r " << worst_curvature << ", force " << worst_force << ", stiffness "
-       << worst_stiffness);
+  // Bounds from the 4-point rule's error. Inside a piece the depth is a sum of square roots
+  // of quadratics in lambda whose scale is ~r, over a chord of length ~sqrt(delta r): the
+  // rule's error grows as a power of delta/r. The fit printed below (through the largest
+  // error per quarter decade of delta/r) gave, for session 4's code (every chord not a
+  // crossing by the 4-point rule over each piece), p = 3.16 (depth integral), 3.79 (point),
+  // 3.09 (force), 3.16 (stiffness), 3.57 (cap weight), 3.47 (curvature), the worst values
+  // at delta <= 0.2 r being 3.3e-4, 4.3e-5 r, 5.3e-6, 5.3e-6, 3.4e-5, 3.6e-5/r. Each bound
+  // is C (delta/r)^3 (p = 3 is below every fitted exponent: the bound is tightest where the
+  // errors are largest) with C three times the smallest constant covering all 20 000
+  // samples then (0.048, 0.0056, 0.0021, 0.0021, 0.0086, 0.014), plus round-off: the depth
+  // is a difference of terms ~r, so a quantity made from it has a relative round-off of
+  // ~1e-16 r/delta per term, taken as max(1e-12, 1e-15 r/delta) (measured at most 5.7e-12
+  // at delta = 7.5e-5 r, below that floor). The end-sphere closed form (4-point rule on
+  // each half of the chord, not over the whole) lowered the worst depth integral to 1.8e-4
+  // (p 3.05); the largest error/bound is 0.36 (curvature). The chord ends are solved to
+  // round-off on every path: line_length 1.1e-12 (bound 1e-9).
+  struct Bound {
+    const char* name;
+    const std::vector<double>* error;
+    double c;  // C of C (delta/r)^3
+  };
+  const Bound bounds[] = {{"depth integral", &integral, 0.15},
+                          {"point/r", &point, 0.02},
+                          {"force", &force, 0.006},
+                          {"stiffness", &stiffness, 0.006},
+                          {"cap weight", &weight, 0.03},
+                          {"curvature*r", &curvature, 0.04}};
+  std::ostringstream fits;
+  double worst_ratio = 0.0;  // of (error - round-off) to the bound's C (delta/r)^3
+  for (const Bound& b : bounds) {
+    const PowerFit fit = fit_power(depth, *b.error);
+    double ratio = 0.0;
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      ratio =
+          std::max(ratio, ((*b.error)[i] - round_off(depth[i])) / (b.c * std::pow(depth[i], 3.0)));
+    }
+    worst_ratio = std::max(worst_ratio, ratio);
+    fits << b.name << ": worst " << *std::max_element(b.error->begin(), b.error->end()) << ", fit "
+         << fit.c << " (delta/r)^" << fit.p << ", worst/bound " << ratio << "; ";
+  }
+  std::printf("chord vs oracle: line_length worst %g; %soracle error %g\n", worst_length,
+              fits.str().c_str(), oracle_error);
+  INFO("line_length worst " << worst_length << "; " << fits.str() << "oracle error " << oracle_error
+                            << "; side_side " << side_side << ", end_side " << end_side
+                            << ", end_end " << end_end << ", sphere_side " << sphere_side
+                            << ", line branch " << line_branch);
   // Every pattern and both branches of the normal law are exercised.
   CHECK(side_side > 1000);
   CHECK(end_side > 1000);
   CHECK(end_end > 200);
+  CHECK(sphere_side > 200);
   CHECK(line_branch > 200);
-  // The chord ends are Newton roots stopped at 1e-12 (r_i + r_j); the depth is evaluated
-  // from the same dot products in another order (a few ulps of r, ~1e-19 m, against
-  // overlaps down to ~1e-9 r). The ends are then equal to ~1e-12 r, and the integral,
-  // whose sensitivity to an end is the depth there (0), to round-off of its terms.
-  // Bounds: 1e-9 relative, the brief's "far below the model's error" (the model's own
-  // discretisation, the 4-point quadrature, is ~1e-7): a systematic change of the chord
-  // would show at 1e-3 or more.
+  // The oracle's own error, from the same rule on twice as many sub-intervals: round-off
+  // (the integrand is analytic on each sub-interval and 10-point Gauss converges as
+  // rho^-20), measured 1.9e-14, far below every bound here.
+  CHECK(oracle_error < 1e-12);
+  // The chord ends are Newton roots stopped at 1e-12 (r_i + r_j), so line_length agrees
+  // with the bisected ends to ~1e-12 (measured 1.1e-12); 1e-9 leaves room for round-off
+  // in the isotropic blend only.
   CHECK(worst_length < 1e-9);
-  CHECK(worst_integral < 1e-9);
-  CHECK(worst_point < 1e-9);
-  CHECK(worst_curvature < 1e-9);
-  CHECK(worst_force < 1e-9);
-  CHECK(worst_stiffness < 1e-9);
+  CHECK(worst_ratio < 1.0);
 }
 
 // A sphere (radius r_s) against the side of a cylinder (radius r_c) at overlap delta: the
@@ -120,6 +210,10 @@ TEST_CASE("segment_segment: the chord agrees with the session-3 evaluation to ro
 // by 4-point Gauss-Legendre on each half: its error grows as (L/rho_s)^8 ~ (2 delta/r)^4,
 // measured 1.2e-5 relative at delta = 0.2 r (the largest overlap tested) and 2e-10 at
 // delta = 0.01 r; bounds 2e-5 and 1e-9. L and the point are exact to round-off.
+// The same sphere as the end sphere of a capsule (half length 1.5 r, its axis tilted from
+// the normal by 0 or 0.5 rad, towards the cylinder's axis or across it), whose foot stays
+// at that end along the whole chord: the depth in it is the sphere's, and so is the chord
+// (the end-sphere closed form), to round-off of the axial coordinates (1e-12).
 TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord",
           "[contact][segment_segment][chord]") {
   const double r = 1.2e-3;
@@ -128,24 +222,35 @@ TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord
       const double rc = rc_ratio * r, delta = depth * r;
       const Capsule sphere{Vec3(0.3 * r, 0.0, r + rc - delta), Vec3::UnitZ(), 0.0, r};
       const Capsule cylinder{Vec3::Zero(), Vec3::UnitX(), 4.0 * r, rc};
-      for (const bool sphere_first : {true, false}) {
-        const ContactGeometry g =
-            sphere_first ? segment_segment(sphere, cylinder) : segment_segment(cylinder, sphere);
-        REQUIRE(g.touching);
-        const double rho_s = r - 0.5 * delta, rho_c = rc - 0.5 * delta;
-        const double reach = r + rc - rho_c;
-        const double half = std::sqrt(reach * reach - rho_s * rho_s);
-        const double exact =
-            2.0 * (reach * half - 0.5 * (half * std::sqrt(rho_s * rho_s + half * half) +
-                                         rho_s * rho_s * std::asinh(half / rho_s)));
-        INFO("r_c/r = " << rc_ratio << ", delta/r = " << depth << ", sphere first "
-                        << sphere_first);
-        CHECK(std::abs(g.line_length - 2.0 * half) < 1e-12 * half);
-        const double bound = std::max(1e-12, 2e-5 * std::pow(depth, 2.5));
-        CHECK(std::abs(g.line_depth_integral / exact - 1.0) < bound);
-        // x0: on the line of centres, r_s - delta/2 from the sphere's centre.
-        const Vec3 x0 = sphere.centre - rho_s * Vec3::UnitZ();
-        CHECK((g.point - x0).norm() < 1e-12 * r);
+      const ContactGeometry of_sphere = segment_segment(sphere, cylinder);
+      for (const int shape : {0, 1, 2, 3}) {
+        // 0: the sphere; 1-3: an end sphere, axis tilted by 0, 0.5 rad along x, 0.5 along y.
+        const double tilt = shape <= 1 ? 0.0 : 0.5;
+        const Vec3 axis = shape == 3 ? Vec3(0.0, std::sin(tilt), std::cos(tilt))
+                                     : Vec3(std::sin(tilt), 0.0, std::cos(tilt));
+        const double h = shape == 0 ? 0.0 : 1.5 * r;
+        const Capsule end{sphere.centre + h * axis, axis, h, r};
+        for (const bool sphere_first : {true, false}) {
+          const ContactGeometry g =
+              sphere_first ? segment_segment(end, cylinder) : segment_segment(cylinder, end);
+          INFO("shape " << shape);
+          CHECK(std::abs(g.line_depth_integral / of_sphere.line_depth_integral - 1.0) < 1e-12);
+          REQUIRE(g.touching);
+          const double rho_s = r - 0.5 * delta, rho_c = rc - 0.5 * delta;
+          const double reach = r + rc - rho_c;
+          const double half = std::sqrt(reach * reach - rho_s * rho_s);
+          const double exact =
+              2.0 * (reach * half - 0.5 * (half * std::sqrt(rho_s * rho_s + half * half) +
+                                           rho_s * rho_s * std::asinh(half / rho_s)));
+          INFO("r_c/r = " << rc_ratio << ", delta/r = " << depth << ", sphere first "
+                          << sphere_first);
+          CHECK(std::abs(g.line_length - 2.0 * half) < 1e-12 * half);
+          const double bound = std::max(1e-12, 2e-5 * std::pow(depth, 2.5));
+          CHECK(std::abs(g.line_depth_integral / exact - 1.0) < bound);
+          // x0: on the line of centres, r_s - delta/2 from the sphere's centre.
+          const Vec3 x0 = sphere.centre - rho_s * Vec3::UnitZ();
+          CHECK((g.point - x0).norm() < 1e-12 * r);
+        }
       }
     }
   }
