@@ -1,6 +1,7 @@
 #include "contact/contact_pass.h"
 
 #include <numeric>
+#include "core/headroom.h"
 #include "core/memory_bytes.h"
 #include "core/parallel.h"
 
@@ -15,6 +16,11 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   history_.remap(list, s);
   joints_.on_rebuild(s, list);
   const std::size_t n = list.pairs().size();
+  for (auto* v : {&swapped_, &active_, &clamped_})
+    reserve_with_headroom(*v, n);
+  reserve_with_headroom(normal_force_, n);
+  reserve_with_headroom(force_first_, n);
+  reserve_with_headroom(point_, n);
   swapped_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     swapped_[k] = s.id[list.pairs()[k].i] > s.id[list.pairs()[k].j] ? 1 : 0;

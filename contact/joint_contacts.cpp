@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "contact/joint_neighbors.h"
+#include "core/headroom.h"
 #include "core/memory_bytes.h"
 
 namespace fiberdem {
@@ -42,6 +43,10 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   }
 
   const std::size_t n = terms_.size();
+  reserve_with_headroom(state_, n);
+  reserve_with_headroom(touching_, n);
+  reserve_with_headroom(force_i_, n);
+  reserve_with_headroom(point_, n);
   state_.assign(n, PairState{});
   touching_.assign(n, 0);
   force_i_.assign(n, Vec3::Zero());
@@ -66,6 +71,8 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   };
   for_each_entry([&](std::size_t e, std::size_t, Role) { ++entry_offsets_[e + 1]; });
   std::partial_sum(entry_offsets_.begin(), entry_offsets_.end(), entry_offsets_.begin());
+  reserve_with_headroom(entry_term_, entry_offsets_.back());
+  reserve_with_headroom(entry_role_, entry_offsets_.back());
   entry_term_.resize(entry_offsets_.back());
   entry_role_.resize(entry_offsets_.back());
   fill_.assign(entry_offsets_.begin(), entry_offsets_.end() - 1);

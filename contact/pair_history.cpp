@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/headroom.h"
 #include "core/memory_bytes.h"
 
 namespace fiberdem {
@@ -35,6 +36,8 @@ void PairHistory::save(const NeighborList& list, const ElementStore& s) {
 
 void PairHistory::remap(const NeighborList& list, const ElementStore& s) {
   const auto& pairs = list.pairs();
+  reserve_with_headroom(state, pairs.size());
+  reserve_with_headroom(touching, pairs.size());
   state.assign(pairs.size(), PairState{});
   touching.assign(pairs.size(), 0);
   for (std::size_t k = 0; k < pairs.size(); ++k)

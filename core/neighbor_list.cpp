@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "core/headroom.h"
 #include "core/parallel.h"
 #include "core/segment_distance.h"
 
@@ -175,6 +176,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
   }
   for (std::size_t e = 0; e < n; ++e)
     element_slot_offsets_[e + 1] += element_slot_offsets_[e];
+  reserve_with_headroom(element_slots_, element_slot_offsets_[n]);
   element_slots_.resize(element_slot_offsets_[n]);
   slot_fill_.assign(element_slot_offsets_.begin(), element_slot_offsets_.end() - 1);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
