@@ -37,6 +37,14 @@ void ContactPass::find_active(const ElementStore& s, const NeighborList& list) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
   const auto& touching = history_.touching;
+  if (s.fiber_count() == s.size()) {
+    // No element has a bonded neighbour (spheres, single-element rods): no joints, every
+    // touching pair is reported.
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+      active_[k] = touching[k];
+    return;
+  }
   // Whether element e (side `side` of slot m) has its closest point at its joint in dir.
   auto at_joint = [&](std::uint32_t m, int side, std::size_t e, int dir) {
     const int end = dir > 0 ? 1 : 0;
