@@ -409,27 +409,6 @@ AxisParameters closest_axis_parameters(const Capsule& a, const Capsule& b) {
           b.half_length > 0.0 ? p.w / b.half_length : 0.0};
 }
 
-bool capsules_touch(const Capsule& a, const Capsule& b) {
-  const AxisStep step = axis_step(a, b);
-  return step.radius_sum - step.distance > 0.0;
-}
-
-bool touching_parameters(const Capsule& a, const Capsule& b, double& s, double& t) {
-  if (a.half_length == 0.0 && b.half_length == 0.0) {
-    // Spheres: the test of touching_geometry; sphere_sphere sets s = t = 0.
-    if (!(a.radius + b.radius - (b.centre - a.centre).norm() > 0.0)) return false;
-    s = 0.0;
-    t = 0.0;
-    return true;
-  }
-  const AxisStep step = axis_step(a, b);
-  if (!(step.radius_sum - step.distance > 0.0)) return false;
-  // As segment_segment_from sets them.
-  s = a.half_length > 0.0 ? step.ax.u / a.half_length : 0.0;
-  t = b.half_length > 0.0 ? step.ax.w / b.half_length : 0.0;
-  return true;
-}
-
 bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out) {
   if (a.half_length == 0.0 && b.half_length == 0.0) {
     // Spheres: touching is radius_sum - |centre distance| > 0 in sphere_sphere.

@@ -48,18 +48,6 @@ ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b);
 /// writing) a geometry for pairs that are apart: the contact pass's entry point.
 bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out);
 
-/// Step 1 alone: when the capsules touch, sets s and t to the axial parameters that
-/// segment_segment(a, b) gives (the same bits) and returns true; else returns false and
-/// leaves them alone. For a contact pass that decides which touching pairs count from s and
-/// t (the joint-duplicate rule) before it completes the geometry, with touching_geometry,
-/// of the counted ones only: steps 2-4 cost ~10x step 1.
-bool touching_parameters(const Capsule& a, const Capsule& b, double& s, double& t);
-
-/// Whether the capsules touch: exactly segment_segment(a, b).touching (the same closest
-/// points and the same arithmetic), at the cost of step 1 alone. The contact pass calls
-/// it first, since most listed pairs are apart.
-bool capsules_touch(const Capsule& a, const Capsule& b);
-
 /// Axial parameters (s on a, t on b, each in [-1, 1], 0 for a sphere) of the closest
 /// points of the two axis segments. Step 1 above; exposed for tests and neighbor search.
 struct AxisParameters {

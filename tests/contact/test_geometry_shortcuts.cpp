@@ -1,7 +1,7 @@
 // The contact pass's shortcuts give the same bits as the general geometry: the sphere-sphere
-// path of segment_segment against segment_segment_general, and capsules_touch and
-// touching_geometry (and touching_parameters) against segment_segment, on random pairs concentrated
-// around first touch (where a different decision would show).
+// path of segment_segment against segment_segment_general, and touching_geometry against
+// segment_segment, on random pairs concentrated around first touch (where a different
+// decision would show).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -68,9 +68,7 @@ TEST_CASE("segment_segment: the sphere-sphere path is bit-identical to the gener
   CHECK(touching < 20000);
 }
 
-TEST_CASE(
-    "capsules_touch, touching_parameters and touching_geometry decide exactly as segment_segment",
-    "[contact][segment_segment]") {
+TEST_CASE("touching_geometry decides exactly as segment_segment", "[contact][segment_segment]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int touching = 0, near = 0;
@@ -98,14 +96,10 @@ TEST_CASE(
     touching += g.touching ? 1 : 0;
     near += std::abs(g.overlap) < 1e-12 * (a.radius + b.radius) ? 1 : 0;
     INFO("pair " << k);
-    REQUIRE(capsules_touch(a, b) == g.touching);
     ContactGeometry out;
     out.overlap = 123.0;  // a marker: left alone when apart
     REQUIRE(touching_geometry(a, b, out) == g.touching);
     REQUIRE((g.touching ? same_geometry(out, g) : out.overlap == 123.0));
-    double s = 7.0, t = 7.0;  // markers: left alone when apart
-    REQUIRE(touching_parameters(a, b, s, t) == g.touching);
-    REQUIRE((g.touching ? same_bits(s, g.s) && same_bits(t, g.t) : s == 7.0 && t == 7.0));
   }
   CHECK(touching > 10000);
   CHECK(near > 1000);  // ~5000 pairs placed within ~1e-14 of touching
