@@ -378,9 +378,7 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
                        cap(s.half_length) + cap(s.mass) + cap(s.inertia_axial) +
                        cap(s.inertia_transverse) + cap(s.fiber) + cap(s.id) + cap(s.fixed) +
                        cap(s.external_force) + cap(s.external_torque) + cap(s.first);
-  const double bonds = cap(b.active) + cap(b.param_index) + cap(b.param_table) +
-                       cap(b.rest_rotation) + cap(b.force_on_lower) + cap(b.torque_on_lower) +
-                       cap(b.torque_on_upper) + cap(b.axial_force) + cap(b.energy);
+  const double bonds = static_cast<double>(b.memory_bytes());
   const double pass = static_cast<double>(cp.memory_bytes());
   const double history = static_cast<double>(cp.history().memory_bytes());
   const double joints = static_cast<double>(cp.joints().memory_bytes());
@@ -394,7 +392,8 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   std::printf("| array | B/element |\n|---|---|\n");
   const std::pair<const char*, double> rows[] = {
       {"element store (17 arrays)", store},
-      {"bond store (8 arrays and the parameter table)", bonds},
+      {"bond store (active, constants index, rest rotation, axial force; the parameter table)",
+       bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
       {"wall contacts (CSR offsets, list of touching ends, thread buffers)", walls},
       {"contact pass: per slot (force, point, normal force, flags) and axes", pass},

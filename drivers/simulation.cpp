@@ -169,11 +169,7 @@ void Simulation::reorder_fibers() {
   permute_in_place(bonds_.active, order);
   permute_in_place(bonds_.param_index, order);
   permute_in_place(bonds_.rest_rotation, order);
-  permute_in_place(bonds_.force_on_lower, order);
-  permute_in_place(bonds_.torque_on_lower, order);
-  permute_in_place(bonds_.torque_on_upper, order);
   permute_in_place(bonds_.axial_force, order);
-  permute_in_place(bonds_.energy, order);
   wall_contacts_.permute(order);
   // Pair history was saved by stable ids (compute_forces); the rebuild that follows maps
   // it onto the new list.
@@ -238,7 +234,7 @@ double Simulation::kinetic_energy() const {
 }
 
 double Simulation::bond_energy() const {
-  return fiberdem::bond_energy(bonds_);
+  return fiberdem::bond_energy(elements_, bonds_);
 }
 
 double Simulation::gravity_energy() const {

@@ -101,7 +101,8 @@ class Simulation {
 
   /// Kinetic energy now, J.
   double kinetic_energy() const;
-  /// Elastic energy of the bonds at the last force evaluation, J.
+  /// Elastic energy of the bonds in the present configuration (that of the last force
+  /// evaluation: the positions do not move after it within a step), J.
   double bond_energy() const;
   /// Work done so far by the constant external forces/torques and gravity is not tracked;
   /// potential energy of gravity, -sum m g.x, J.

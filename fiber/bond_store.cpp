@@ -3,10 +3,17 @@
 #include <cstring>
 #include <numeric>
 
+#include "core/memory_bytes.h"
+
 namespace fiberdem {
 
 std::size_t BondStore::bond_count() const {
   return static_cast<std::size_t>(std::accumulate(active.begin(), active.end(), std::size_t{0}));
+}
+
+std::size_t BondStore::memory_bytes() const {
+  return capacity_bytes(active) + capacity_bytes(param_index) + capacity_bytes(param_table) +
+         capacity_bytes(rest_rotation) + capacity_bytes(axial_force);
 }
 
 namespace {
@@ -33,11 +40,7 @@ BondStore make_bonds(const ElementStore& s, const BondMaterial& material,
   b.param_index.assign(n, 0);
   b.param_table.clear();
   b.rest_rotation.assign(n, Quat::Identity());
-  b.force_on_lower.assign(n, Vec3::Zero());
-  b.torque_on_lower.assign(n, Vec3::Zero());
-  b.torque_on_upper.assign(n, Vec3::Zero());
   b.axial_force.assign(n, 0.0);
-  b.energy.assign(n, 0.0);
   auto reduced = [](double a, double c) { return a * c / (a + c); };
   for (std::size_t f = 0; f < s.fiber_count(); ++f) {
     const bool straight = rest_straight.empty() || rest_straight[f];

@@ -19,16 +19,17 @@ struct BondStore {
   std::vector<std::uint32_t> param_index;
   std::vector<BondParams> param_table;
   std::vector<Quat> rest_rotation;  ///< q0 = q_b^-1 q_{b+1} in the rest state
-  // Results of the last bond pass, per bond.
-  std::vector<Vec3> force_on_lower;   ///< N; the upper element receives the negative
-  std::vector<Vec3> torque_on_lower;  ///< N m
-  std::vector<Vec3> torque_on_upper;  ///< N m
-  std::vector<double> axial_force;    ///< f_b, N, positive in tension
-  std::vector<double> energy;         ///< J
+  /// Axial force f_b of the last bond pass, N, positive in tension (the result file's
+  /// bond forces; it has the damping of that step's velocities, so it is kept, 8 bytes a
+  /// bond, while forces, torques and energy are evaluated again when asked for:
+  /// bond_pass.h's bond_result()).
+  std::vector<double> axial_force;
 
   std::size_t size() const { return active.size(); }
   const BondParams& params(std::size_t b) const { return param_table[param_index[b]]; }
   std::size_t bond_count() const;
+  /// Bytes held (capacities), for the memory audit.
+  std::size_t memory_bytes() const;
 };
 
 /// Bonds of every fiber of the store, with the rest state taken from the current one:

@@ -1,7 +1,9 @@
 // The bond law (fiber/bond_law.h) called directly on hand-built pairs: zero in the rest state
 // and under large rigid motions, the four springs against their closed forms, momentum
 // balance to round-off, and the same physics whichever element is called i.
+#include <omp.h>
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -328,7 +330,7 @@ TEST_CASE("bond pass: momentum balance over a deformed fiber", "[fiber][bond_pas
     // Each bond's contributions cancel pairwise; rounding of the sums: a few eps.
     CHECK(force.norm() < 1e-14 * f_scale);
     CHECK(moment.norm() < 1e-14 * m_scale);
-    CHECK(bond_energy(b) > 0.0);
+    CHECK(bond_energy(d, b) > 0.0);
   }
 }
 
@@ -384,12 +386,66 @@ TEST_CASE("bonds built as_given are stress-free in their given shape", "[fiber][
     // l_b is the centre distance of the bent pair, the joints coincide, q0 is the present
     // relative rotation: only round-off remains.
     CHECK(b.params(k).rest_length == Approx((s.position[k + 1] - s.position[k]).norm()));
-    CHECK(b.force_on_lower[k].norm() < 1e-14 * force_scale(b.params(k)));
-    CHECK(b.torque_on_lower[k].norm() < 1e-14 * moment_scale(b.params(k)));
+    const BondResult r = bond_result(s, b, k);
+    CHECK(r.force_on_i.norm() < 1e-14 * force_scale(b.params(k)));
+    CHECK(r.torque_on_i.norm() < 1e-14 * moment_scale(b.params(k)));
   }
   // The same shape with a straight rest is strongly loaded (the test can fail).
   BondStore straight = make_bonds(s, {kE, kNu, 0.1}, {1});
   s.clear_forces();
   compute_bonds(s, straight);
-  CHECK(straight.torque_on_lower[0].norm() > 0.1 * moment_scale(straight.params(0)));
+  CHECK(bond_result(s, straight, 0).torque_on_i.norm() > 0.1 * moment_scale(straight.params(0)));
+}
+
+TEST_CASE("bond pass: any thread count gives the per-bond sum bit for bit", "[fiber][bond_pass]") {
+  // compute_bonds evaluates each bond once while walking a thread's range of elements and
+  // evaluates the bond below a range's first element again; 1 200 elements (above the
+  // parallel threshold) split into 2 and 3 ranges put range starts inside fibers, at
+  // fiber starts, and next to the unused entry of a fiber's last element.
+  std::mt19937_64 rng(7);
+  ElementStore s;
+  for (int f = 0; f < 120; ++f) {
+    const Vec3 start = random_vector(rng, 0.05);
+    add_straight_fiber(s, start, start + Vec3(0.02, 0.003 * f / 120.0, 0.001), 1e-3, 10, 1000.0);
+  }
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s.position[k] += random_vector(rng, 2e-4);
+    s.orientation[k] = random_rotation(rng, 0.0, 0.2) * s.orientation[k];
+    s.velocity[k] = random_vector(rng, 0.5);
+    s.angular_velocity[k] = random_vector(rng, 100.0);
+  }
+  BondStore b = make_bonds(s, {kE, kNu, 0.3});
+  // The reference: every bond evaluated on its own, each element adding the bond below
+  // and then the bond above, as the pass documents.
+  std::vector<Vec3> force(s.size(), Vec3::Zero()), torque(s.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    if (i > 0 && b.active[i - 1]) {
+      const BondResult r = bond_result(s, b, i - 1);
+      f -= r.force_on_i;
+      t += r.torque_on_j;
+    }
+    if (b.active[i]) {
+      const BondResult r = bond_result(s, b, i);
+      f += r.force_on_i;
+      t += r.torque_on_i;
+    }
+    force[i] = f;
+    torque[i] = t;
+  }
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    ElementStore d = s;
+    d.clear_forces();
+    compute_bonds(d, b);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (d.force[i] != force[i] || d.torque[i] != torque[i] ||
+          (b.active[i] && b.axial_force[i] != bond_result(s, b, i).axial_force))
+        ++differ;
+    INFO(threads << " threads");
+    CHECK(differ == 0);  // bit for bit: the same arithmetic in the same order
+  }
+  omp_set_num_threads(saved);
 }

@@ -24,6 +24,7 @@
 #include <numbers>
 
 #include "drivers/simulation.h"
+#include "fiber/bond_pass.h"
 #include "io/config_parser.h"
 #include "validation_support.h"
 
@@ -87,7 +88,8 @@ std::vector<double> fiber_energies(const Simulation& sim) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     double u = 0.5 * s.mass[i] * s.velocity[i].squaredNorm() +
                0.5 * s.angular_velocity[i].dot(spin_momentum(s, i));
-    if (i < sim.bonds().active.size() && sim.bonds().active[i]) u += sim.bonds().energy[i];
+    if (i < sim.bonds().active.size() && sim.bonds().active[i])
+      u += bond_result(s, sim.bonds(), i).energy;
     e[static_cast<std::size_t>(s.fiber[i])] += u;
   }
   return e;

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "drivers/simulation.h"
+#include "fiber/bond_pass.h"
 #include "io/config_parser.h"
 #include "validation_support.h"
 
@@ -30,10 +31,10 @@ BondLoads bond_loads(const Simulation& sim) {
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (!b.active[k]) continue;
     const double f = b.params(k).stiffness_normal * b.params(k).rest_length;
-    m.force = std::max(m.force, b.force_on_lower[k].norm() / f);
-    m.torque =
-        std::max(m.torque, std::max(b.torque_on_lower[k].norm(), b.torque_on_upper[k].norm()) /
-                               (f * b.params(k).rest_length));
+    const BondResult r = bond_result(sim.elements(), b, k);
+    m.force = std::max(m.force, r.force_on_i.norm() / f);
+    m.torque = std::max(m.torque, std::max(r.torque_on_i.norm(), r.torque_on_j.norm()) /
+                                      (f * b.params(k).rest_length));
   }
   return m;
 }
