@@ -77,14 +77,20 @@ void NeighborList::build(const ElementStore& s, double skin) {
   end_a_.resize(n);
   end_b_.resize(n);
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  double max_bound = 0.0;
+  double max_bound = 0.0, max_end = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    end_a_[i] = axis_end(s, i, -1.0);
-    end_b_[i] = axis_end(s, i, 1.0);
+    const Vec3 a = axis_end(s, i, -1.0), b = axis_end(s, i, 1.0);
+    end_a_[i] = a.cast<float>();
+    end_b_[i] = b.cast<float>();
+    max_end = std::max({max_end, a.norm(), b.norm()});
     lo = lo.cwiseMin(s.position[i]);
     hi = hi.cwiseMax(s.position[i]);
     max_bound = std::max(max_bound, bound_radius(s, i));
   }
+  // Rounding to float moves each coordinate by at most 2^-24 of itself (round to nearest),
+  // so a stored end is within 2^-24 |end| of the true one; twice that covers the double
+  // arithmetic of the comparison too.
+  end_error_ = 2.0 * std::ldexp(max_end, -24);
   pairs_.clear();
   element_slot_offsets_.assign(n + 1, 0);
   element_slots_.clear();
@@ -141,7 +147,9 @@ void NeighborList::build(const ElementStore& s, double skin) {
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const Vec3& xi = s.position[i];
-      const Vec3 &ai = end_a_[i], &bi = end_b_[i];
+      // The axis ends in double, as the contact geometry sees them (the stored float ends
+      // only decide when to rebuild).
+      const Vec3 ai = axis_end(s, i, -1.0), bi = axis_end(s, i, 1.0);
       const double bi_radius = bound_radius(s, i), ri = s.radius[i];
       const long cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
       found.clear();
@@ -156,7 +164,8 @@ void NeighborList::build(const ElementStore& s, double skin) {
               // Bounding spheres first (cheap), then the axis segments.
               const double reach = bi_radius + bound_radius(s, j) + skin;
               if ((s.position[j] - xi).squaredNorm() > reach * reach) continue;
-              if (within_reach(ai, bi, end_a_[j], end_b_[j], ri + s.radius[j] + skin))
+              if (within_reach(ai, bi, axis_end(s, j, -1.0), axis_end(s, j, 1.0),
+                               ri + s.radius[j] + skin))
                 found.push_back(j);
             }
           }
@@ -187,13 +196,15 @@ void NeighborList::build(const ElementStore& s, double skin) {
 
 bool NeighborList::needs_rebuild(const ElementStore& s) const {
   if (builds_ == 0 || stale_ || s.size() != end_a_.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  // A true displacement above skin/2 shows as more than skin/2 - end_error_ against the
+  // float ends: the test errs only towards rebuilding early (by ~1e-4 of the skin).
+  const double limit = std::max(0.0, 0.5 * skin_ - end_error_), limit2 = limit * limit;
   bool moved = false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if ((axis_end(s, i, -1.0) - end_a_[i]).squaredNorm() > limit2 ||
-        (axis_end(s, i, 1.0) - end_b_[i]).squaredNorm() > limit2)
+    if ((axis_end(s, i, -1.0) - end_a_[i].cast<double>()).squaredNorm() > limit2 ||
+        (axis_end(s, i, 1.0) - end_b_[i].cast<double>()).squaredNorm() > limit2)
       moved = true;
   }
   return moved;

@@ -7,8 +7,8 @@
 // (docs/benchmarks.md). The list stays valid until some element has moved one of its
 // axis ends by more than skin/2 since the build (the distance between two segments
 // changes by at most the largest end displacement, so no pair can come into contact
-// unseen before that). Cells have edge >= 2 max(b) + skin, so candidates are in the 27
-// surrounding cells.
+// unseen before that; the ends are kept in float, and the limit less their rounding bound). Cells
+// have edge >= 2 max(b) + skin, so candidates are in the 27 surrounding cells.
 //
 // The list is a half list (i < j), sorted by i then j, built in a deterministic order on
 // any number of threads. Pairs of one fiber that physics excludes are never listed:
@@ -53,7 +53,7 @@ class NeighborList {
     std::size_t bytes = pairs_.capacity() * sizeof(ElementPair) +
                         element_slot_offsets_.capacity() * sizeof(std::uint32_t) +
                         element_slots_.capacity() * sizeof(std::uint32_t) +
-                        (end_a_.capacity() + end_b_.capacity()) * sizeof(Vec3) +
+                        (end_a_.capacity() + end_b_.capacity()) * sizeof(Eigen::Vector3f) +
                         (cell_of_.capacity() + cell_start_.capacity() + cell_elements_.capacity() +
                          fill_.capacity() + excl_.capacity()) *
                             sizeof(std::uint32_t) +
@@ -69,7 +69,10 @@ class NeighborList {
   std::vector<ElementPair> pairs_;
   std::vector<std::uint32_t> element_slot_offsets_;  // 32 bits: slots are 32-bit too
   std::vector<std::uint32_t> element_slots_;
-  std::vector<Vec3> end_a_, end_b_;  ///< axis ends at the last build
+  /// Axis ends at the last build, rounded to float (12 bytes an end, not 24): they only
+  /// decide when to rebuild, with the rounding bound end_error_ taken off the limit.
+  std::vector<Eigen::Vector3f> end_a_, end_b_;
+  double end_error_ = 0.0;  ///< bound on |stored end - true end|, m
   double skin_ = 0.0;
   std::uint64_t builds_ = 0;
   bool stale_ = false;
