@@ -34,7 +34,13 @@ inline bool within_reach(const Vec3& a0, const Vec3& a1, const Vec3& b0, const V
 }  // namespace
 
 std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& s) {
-  std::vector<std::uint32_t> end(s.size());
+  std::vector<std::uint32_t> end;
+  contact_exclusion_end(s, end);
+  return end;
+}
+
+void contact_exclusion_end(const ElementStore& s, std::vector<std::uint32_t>& end) {
+  end.resize(s.size());
   for (std::size_t f = 0; f < s.fiber_count(); ++f) {
     const std::size_t last = s.first[f + 1];
     for (std::size_t i = s.first[f]; i < last; ++i) {
@@ -49,7 +55,6 @@ std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& s) {
       end[i] = static_cast<std::uint32_t>(j);
     }
   }
-  return end;
 }
 
 std::vector<ElementPair> all_pairs_within(const ElementStore& s, double skin) {
@@ -126,7 +131,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
   for (std::size_t i = 0; i < n; ++i)
     cell_elements_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 
-  excl_ = contact_exclusion_end(s);
+  contact_exclusion_end(s, excl_);  // into the kept array: no allocation at a rebuild
   const std::vector<std::uint32_t>& excl = excl_;
   const int threads = parallel_worth(static_cast<std::ptrdiff_t>(n)) ? omp_get_max_threads() : 1;
   thread_pairs_.resize(static_cast<std::size_t>(threads));

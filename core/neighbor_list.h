@@ -87,6 +87,8 @@ class NeighborList {
 /// For element i, the first element index after i (in its fiber) that it may contact;
 /// pairs (i, j) of one fiber with j below it are excluded. Size = store.size().
 std::vector<std::uint32_t> contact_exclusion_end(const ElementStore& store);
+/// The same, written into `end` (resized; its capacity is reused).
+void contact_exclusion_end(const ElementStore& store, std::vector<std::uint32_t>& end);
 
 /// Reference broad phase: every non-excluded pair whose axis segments are within
 /// r_i + r_j + skin, by brute force over all pairs.
