@@ -368,7 +368,7 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
   const ElementStore& s = sim.elements();
   const BondStore& b = sim.bonds();
   const ContactPass& cp = sim.contacts();
-  const double slots = static_cast<double>(cp.normal_force().capacity());
+  const double slots = static_cast<double>(cp.slot_capacity());
   auto cap = [](const auto& v) {
     return static_cast<double>(v.capacity() *
                                sizeof(typename std::decay_t<decltype(v)>::value_type));
@@ -382,14 +382,18 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
                        cap(b.rest_rotation) + cap(b.force_on_lower) + cap(b.torque_on_lower) +
                        cap(b.torque_on_upper) + cap(b.axial_force) + cap(b.energy);
   const double pass = static_cast<double>(cp.memory_bytes());
+  const double results = static_cast<double>(cp.result_bytes());
   const double history = static_cast<double>(cp.history().memory_bytes());
   const double joints = static_cast<double>(cp.joints().memory_bytes());
   const double list = static_cast<double>(sim.neighbors().memory_bytes());
   const double walls = static_cast<double>(sim.wall_contacts().memory_bytes());
   std::printf(
       "\nmemory of case %s: %.0f elements, %.2f listed pairs per element, pair arrays sized for "
-      "%.2f (capacity), %.3f touching wall contacts (element ends) per element\n\n",
+      "%.2f (capacity), %.2f touching pairs per element (results for %.2f), %.3f touching wall "
+      "contacts (element ends) per element\n\n",
       name.c_str(), n, static_cast<double>(sim.neighbors().pairs().size()) / n, slots / n,
+      static_cast<double>(cp.touching().size()) / n,
+      static_cast<double>(cp.result_capacity()) / n,
       static_cast<double>(sim.wall_contacts().active_count()) / n);
   std::printf("| array | B/element |\n|---|---|\n");
   const std::pair<const char*, double> rows[] = {
@@ -397,7 +401,8 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
       {"bond store (8 arrays and the parameter table)", bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
       {"wall contacts (CSR offsets, list of touching ends, thread buffers)", walls},
-      {"contact pass: per slot (force, point, normal force, flags) and axes", pass},
+      {"contact pass: per slot (swap flag, result index), per element (axis, count)", pass},
+      {"contact pass: touching slots (force, point, normal force, slot, flags)", results},
       {"contact pass: pair history (state, touching, states saved at a rebuild)", history},
       {"contact pass: joint terms (terms, springs, forces, points, CSR, saved states)", joints},
   };

@@ -1,16 +1,19 @@
 // The element-element contact pass, written once for any contact model:
 //   1. geometry and law of every listed pair, with its history, in one loop (parallel over
-//      slots): a touching slot keeps its force, contact point, new state and where its
+//      slots): a touching slot keeps its force, contact point, normal force and where its
 //      closest points sit (at a joint end or not), nothing else -- the geometry itself is
-//      not stored (it is 200 bytes a slot, more than all the rest);
+//      not stored (it is 200 bytes a slot, more than all the rest). These results are
+//      stored for the touching slots only, in one compact list in ascending slot order,
+//      with a 4-byte index per slot (contact/touching_results.h): a third to a half of the
+//      listed slots touch, and the results are 60 bytes each;
+//   2. which touching pairs are *reported* as contacts (coordination, normals, the contact
+//      normal forces of the result file) is decided apart, by the joint rule of
+//      contact/joint_neighbors.h, so that a contact at a joint is counted once;
 //   3. the joint terms (contact/joint_contacts.h): a partner near a joint of a fiber
 //      touches both bonded elements, and the inclusion-exclusion with the joint sphere
 //      makes the sum one continuous, conservative contact (no pair is ever dropped);
 //   4. every element sums its slots in ascending order (the neighbor list's CSR), then its
 //      joint terms (their own CSR).
-// Which touching pairs are *reported* as contacts (coordination, normals, the contact
-// normal forces of the result file) is decided apart, by the joint rule of
-// contact/joint_neighbors.h, so that a contact at a joint is counted once.
 // Torques are lever x force at the contact point (the models have no contact couples), so
 // the gather makes them from the stored point and force, bit for bit what the law gives.
 // Every step is a plain loop over flat arrays with a static schedule and no atomics, so the
@@ -19,6 +22,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "contact/capsule_shape.h"
@@ -28,11 +33,24 @@
 #include "contact/joint_neighbors.h"
 #include "contact/pair_history.h"
 #include "contact/relative_motion.h"
+#include "contact/touching_results.h"
 #include "core/element_store.h"
 #include "core/neighbor_list.h"
 #include "core/parallel.h"
 
 namespace fiberdem {
+
+/// What a touching slot carries out of a step (plain data, one per touching slot).
+struct PairResult {
+  Vec3 force_on_first;  ///< force on pairs()[slot].i, N
+  Vec3 point;           ///< contact point, m
+  double normal_force;  ///< f_n, N
+  std::uint32_t slot;   ///< the slot of the neighbor list
+  /// Where the closest axis points sit: clamped_bit(side, end) for side 0 = pairs()[slot].i,
+  /// 1 = pairs()[slot].j, end 0 = lower (-1), 1 = upper (+1).
+  std::uint8_t clamped;
+  std::uint8_t active;  ///< reported contact (not a joint duplicate), 0 or 1
+};
 
 class ContactPass {
  public:
@@ -47,13 +65,20 @@ class ContactPass {
   template <class Model>
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
-  /// Per slot, after compute(): reported contact (touching and not a joint duplicate), and
-  /// for every touching slot its own normal force (N) and force on pairs()[k].i (the slots that are
-  /// apart are left as they were: writing them would cost as much as a contact's law). The force on
-  /// an element also has the joint terms (joints()).
-  const std::vector<std::uint8_t>& active() const { return active_; }
-  const std::vector<double>& normal_force() const { return normal_force_; }
-  const std::vector<Vec3>& force_on_first() const { return force_first_; }
+  /// After compute(): the touching slots, ascending, with their results (the force on an
+  /// element also has the joint terms, joints()).
+  std::span<const PairResult> touching() const { return results_.list(); }
+  /// After compute(): whether slot k is a reported contact (touching and not a joint
+  /// duplicate).
+  bool active(std::size_t k) const {
+    const std::uint32_t q = results_.index(k);
+    return q != kNoResult && results_[q].active != 0;
+  }
+  /// After compute(): the result of slot k, or nullptr when it is apart.
+  const PairResult* result(std::size_t k) const {
+    const std::uint32_t q = results_.index(k);
+    return q != kNoResult ? &results_[q] : nullptr;
+  }
   /// The geometry of slot k as compute() saw it (computed again: for measurements, which
   /// ask at sample times; the store must be as compute() left it). Body i is the element
   /// of lower stable id.
@@ -67,23 +92,27 @@ class ContactPass {
   /// The joint terms of this step.
   const JointContacts& joints() const { return joints_; }
   std::size_t active_count() const;
+  /// Slots the per-slot arrays have room for, and touching slots the result list has room
+  /// for (capacities, for the memory audit).
+  std::size_t slot_capacity() const { return results_.item_capacity(); }
+  std::size_t result_capacity() const { return results_.result_capacity(); }
   /// Bytes held by the per-slot and per-element arrays (capacities), not counting the
-  /// history and the joint terms (history().memory_bytes(), joints().memory_bytes()).
+  /// touching slots' results, the history and the joint terms (result_bytes(),
+  /// history().memory_bytes(), joints().memory_bytes()).
   std::size_t memory_bytes() const;
+  /// Bytes held by the touching slots' results (the list and the threads' buffers).
+  std::size_t result_bytes() const { return results_.result_bytes(); }
 
  private:
   void find_active(const ElementStore& store, const NeighborList& list);
   void gather(ElementStore& store, const NeighborList& list);
 
+  static constexpr std::uint32_t kNoResult = TouchingResults<PairResult>::kNone;
+
   PairHistory history_;
   JointContacts joints_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
-  std::vector<std::uint8_t> active_;
-  /// Per touching slot, where the closest axis points sit: kClampedBit(side, end) for
-  /// side 0 = pairs()[k].i, 1 = pairs()[k].j, end 0 = lower (-1), 1 = upper (+1).
-  std::vector<std::uint8_t> clamped_;
-  std::vector<double> normal_force_;
-  std::vector<Vec3> force_first_, point_;
+  TouchingResults<PairResult> results_;
   std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
 };
@@ -116,10 +145,9 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
 #pragma omp parallel for schedule(static) if (parallel_worth(elements))
   for (std::ptrdiff_t e = 0; e < elements; ++e)
     axis_[e] = body_axis(s.orientation[e]);
-    // Geometry and law of every listed pair. The history is updated in place: slot k reads
-    // and writes only its own state.
-#pragma omp parallel for schedule(static) if (parallel_worth(n))
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
+  // Geometry and law of every listed pair. The history is updated in place: slot k reads
+  // and writes only its own state.
+  results_.evaluate(parallel_worth(n), [&](std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
     const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
     const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
     // Bounding spheres apart: no contact (cheapest test; exact for spheres). Otherwise the
@@ -130,7 +158,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach ||
         !touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
       history_.touching[k] = 0;
-      continue;
+      return false;
     }
     const PairState state = history_.touching[k] ? history_.state[k] : PairState{};
     const RelativeMotion motion = relative_motion(g, s.velocity[a], s.angular_velocity[a],
@@ -139,12 +167,15 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     const auto r = model.force(g, motion, state, mass_eff, dt);
     history_.state[k] = r.state;
     history_.touching[k] = 1;
-    normal_force_[k] = r.normal_force;
-    force_first_[k] = swapped_[k] ? Vec3(-r.force_on_i) : r.force_on_i;
-    point_[k] = g.point;
-    clamped_[k] = clamped_flags(g, swapped_[k]);
-  }
-  find_active(s, list);
+    out.force_on_first = swapped_[k] ? Vec3(-r.force_on_i) : r.force_on_i;
+    out.point = g.point;
+    out.normal_force = r.normal_force;
+    out.slot = static_cast<std::uint32_t>(k);
+    out.clamped = clamped_flags(g, swapped_[k]);
+    out.active = 1;  // find_active() drops the joint duplicates
+    return true;
+  });
+  if (s.fiber_count() != s.size()) find_active(s, list);
   gather(s, list);
   joints_.compute(s, axis_, model, dt);
 }

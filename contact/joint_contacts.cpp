@@ -45,16 +45,14 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   const std::size_t n = terms_.size();
   reserve_with_headroom(state_, n);
   reserve_with_headroom(touching_, n);
-  reserve_with_headroom(force_i_, n);
-  reserve_with_headroom(point_, n);
   state_.assign(n, PairState{});
   touching_.assign(n, 0);
-  force_i_.assign(n, Vec3::Zero());
-  point_.assign(n, Vec3::Zero());
+  results_.reset(n);
   for (std::size_t k = 0; k < n; ++k)
     touching_[k] = saved_.find(key(s, terms_[k]), state_[k]) ? 1 : 0;
 
   // Per element, the terms acting on it (counting sort: ascending term within an element).
+  reserve_with_headroom(entry_offsets_, s.size() + 1);
   entry_offsets_.assign(s.size() + 1, 0);
   auto for_each_entry = [&](auto&& visit) {
     for (std::size_t k = 0; k < n; ++k) {
@@ -71,16 +69,16 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   };
   for_each_entry([&](std::size_t e, std::size_t, Role) { ++entry_offsets_[e + 1]; });
   std::partial_sum(entry_offsets_.begin(), entry_offsets_.end(), entry_offsets_.begin());
-  reserve_with_headroom(entry_term_, entry_offsets_.back());
-  reserve_with_headroom(entry_role_, entry_offsets_.back());
-  entry_term_.resize(entry_offsets_.back());
-  entry_role_.resize(entry_offsets_.back());
-  fill_.assign(entry_offsets_.begin(), entry_offsets_.end() - 1);
+  reserve_with_headroom(entries_, entry_offsets_.back());
+  entries_.resize(entry_offsets_.back());
+  // entry_offsets_[e] is the fill position of e (its start, then advancing to the start
+  // of e+1); shifted back by one element afterwards.
   for_each_entry([&](std::size_t e, std::size_t k, Role role) {
-    entry_term_[fill_[e]] = static_cast<std::uint32_t>(k);
-    entry_role_[fill_[e]] = role;
-    ++fill_[e];
+    entries_[entry_offsets_[e]++] = static_cast<std::uint32_t>(k) << kRoleBits | role;
   });
+  for (std::size_t e = s.size(); e > 0; --e)
+    entry_offsets_[e] = entry_offsets_[e - 1];
+  entry_offsets_[0] = 0;
 }
 
 void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
@@ -92,25 +90,25 @@ void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
     const Vec3 end_lever = s.half_length[e] * axis[e];
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::uint32_t q = entry_offsets_[e]; q < entry_offsets_[e + 1]; ++q) {
-      const std::uint32_t k = entry_term_[q];
-      if (!touching_[k]) continue;
-      const Role role = entry_role_[q];
+      const std::uint32_t k = entries_[q] >> kRoleBits;
+      const std::uint32_t at = results_.index(k);
+      if (at == TouchingResults<Result>::kNone) continue;  // apart
+      const Result& r = results_[at];
+      const Role role = static_cast<Role>(entries_[q] & ((1u << kRoleBits) - 1));
       if (role == element_j) {
-        const Vec3 on_j = -force_i_[k];
+        const Vec3 on_j = -r.force_i;
         f += on_j;
-        t += (point_[k] - s.position[e]).cross(on_j);
+        t += (r.point - s.position[e]).cross(on_j);
         continue;
       }
       // A joint sphere: half the force at the joint end of e, half the moment about the
       // joint centre (the lower element of the joint is e or e-1).
       const bool lower = role == joint_lower_i || role == joint_lower_j;
-      const Vec3 on =
-          role == joint_lower_i || role == joint_upper_i ? force_i_[k] : Vec3(-force_i_[k]);
+      const Vec3 on = role == joint_lower_i || role == joint_upper_i ? r.force_i : Vec3(-r.force_i);
       const Vec3 centre = joint_sphere(s, axis, lower ? e : e - 1).centre;
       const Vec3 half = 0.5 * on;
       f += half;
-      t +=
-          (lower ? end_lever : Vec3(-end_lever)).cross(half) + 0.5 * (point_[k] - centre).cross(on);
+      t += (lower ? end_lever : Vec3(-end_lever)).cross(half) + 0.5 * (r.point - centre).cross(on);
     }
     s.force[e] += f;
     s.torque[e] += t;
@@ -124,9 +122,8 @@ std::size_t JointContacts::touching_count() const {
 
 std::size_t JointContacts::memory_bytes() const {
   return capacity_bytes(terms_) + capacity_bytes(state_) + capacity_bytes(touching_) +
-         capacity_bytes(force_i_) + capacity_bytes(point_) + capacity_bytes(entry_offsets_) +
-         capacity_bytes(entry_term_) + capacity_bytes(entry_role_) + capacity_bytes(fill_) +
-         saved_.memory_bytes();
+         results_.index_bytes() + results_.result_bytes() + capacity_bytes(entry_offsets_) +
+         capacity_bytes(entries_) + saved_.memory_bytes();
 }
 
 }  // namespace fiberdem

@@ -34,7 +34,9 @@
 // carried across rebuilds by a key of stable ids, like the pairs' (pair_history.h): saved
 // before the rebuild, found again after it.
 // Forces are summed per element in a fixed order (a CSR built at rebuild): bit-identical on
-// any number of threads.
+// any number of threads. A term's force and contact point are stored only while it touches
+// (about a third of the terms do), in a compact list in term order with a 4-byte index per
+// term (contact/touching_results.h).
 #pragma once
 
 #include <array>
@@ -47,6 +49,7 @@
 #include "contact/joint_neighbors.h"
 #include "contact/pair_history.h"
 #include "contact/relative_motion.h"
+#include "contact/touching_results.h"
 #include "core/element_store.h"
 #include "core/neighbor_list.h"
 #include "core/parallel.h"
@@ -91,13 +94,19 @@ class JointContacts {
   PairKey key(const ElementStore& s, const JointTerm& t) const;
   void gather(ElementStore& s, const std::vector<Vec3>& axis);
 
+  /// What a touching term carries out of a step.
+  struct Result {
+    Vec3 force_i;  ///< weighted force on body i (the joint sphere), N
+    Vec3 point;    ///< contact point, m
+  };
+
   std::vector<JointTerm> terms_;
   std::vector<PairState> state_;
   std::vector<std::uint8_t> touching_;
-  std::vector<Vec3> force_i_;  ///< weighted force on body i (the joint sphere), N
-  std::vector<Vec3> point_;    ///< contact point, m
+  TouchingResults<Result> results_;
 
-  // Per element, the (term, role) entries that act on it, ascending: CSR.
+  // Per element, the (term, role) entries that act on it, ascending: CSR. An entry is
+  // term << kRoleBits | role.
   enum Role : std::uint8_t {
     joint_lower_i,
     joint_upper_i,
@@ -105,11 +114,10 @@ class JointContacts {
     joint_lower_j,
     joint_upper_j
   };
+  static constexpr unsigned kRoleBits = 3;
   std::vector<std::uint32_t> entry_offsets_;
-  std::vector<std::uint32_t> entry_term_;
-  std::vector<Role> entry_role_;
-  SavedStates saved_;                // between save() and on_rebuild()
-  std::vector<std::uint32_t> fill_;  // scratch for the CSR
+  std::vector<std::uint32_t> entries_;
+  SavedStates saved_;  // between save() and on_rebuild()
 };
 
 /// The joint sphere of elements e and e+1: centre (E1 + E2)/2, the mean radius.
@@ -136,8 +144,7 @@ template <class Model>
 void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, const Model& model,
                             double dt) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(terms_.size());
-#pragma omp parallel for schedule(static) if (parallel_worth(n))
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
+  results_.evaluate(parallel_worth(n), [&](std::size_t k, Result& out) FIBERDEM_ALWAYS_INLINE {
     const JointTerm& t = terms_[k];
     const Capsule a = joint_sphere(s, axis, t.joint_i);
     const Capsule b =
@@ -146,7 +153,7 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
     ContactGeometry g;
     if ((a.centre - b.centre).squaredNorm() > reach * reach || !touching_geometry(a, b, g)) {
       touching_[k] = 0;
-      continue;
+      return false;
     }
     Vec3 v_a, w_a, v_b, w_b;
     double m_a, m_b;
@@ -163,9 +170,10 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
     const auto r = model.force(g, motion, state, m_a * m_b / (m_a + m_b), dt);
     state_[k] = r.state;
     touching_[k] = 1;
-    force_i_[k] = t.weight() * r.force_on_i;
-    point_[k] = g.point;
-  }
+    out.force_i = t.weight() * r.force_on_i;
+    out.point = g.point;
+    return true;
+  });
   gather(s, axis);
 }
 

@@ -26,11 +26,10 @@ double solid_volume(const ElementStore& s) {
 
 std::size_t interfiber_contacts(const Simulation& sim) {
   const auto& pairs = sim.neighbors().pairs();
-  const auto& active = sim.contacts().active();
   const auto& fiber = sim.elements().fiber;
   std::size_t n = 0;
-  for (std::size_t k = 0; k < active.size(); ++k)
-    if (active[k] && fiber[pairs[k].i] != fiber[pairs[k].j]) ++n;
+  for (const PairResult& r : sim.contacts().touching())
+    if (r.active && fiber[pairs[r.slot].i] != fiber[pairs[r.slot].j]) ++n;
   return n;
 }
 
@@ -50,11 +49,9 @@ double unbalanced_force_ratio(const Simulation& sim) {
   }
   double contact = 0.0;
   std::size_t contacts = 0;
-  const auto& active = sim.contacts().active();
-  const auto& f = sim.contacts().force_on_first();
-  for (std::size_t k = 0; k < active.size(); ++k)
-    if (active[k]) {
-      contact += f[k].norm();
+  for (const PairResult& r : sim.contacts().touching())  // ascending slot order
+    if (r.active) {
+      contact += r.force_on_first.norm();
       ++contacts;
     }
   for (double fn : sim.wall_contacts().normal_forces()) {
@@ -67,11 +64,11 @@ double unbalanced_force_ratio(const Simulation& sim) {
 
 Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
   Eigen::Matrix3d phi = Eigen::Matrix3d::Zero();
-  const auto& active = sim.contacts().active();
   std::size_t n = 0;
-  for (std::size_t k = 0; k < active.size(); ++k)
-    if (active[k]) {
-      const Vec3 normal = sim.contacts().slot_geometry(sim.elements(), sim.neighbors(), k).normal;
+  for (const PairResult& r : sim.contacts().touching())  // ascending slot order
+    if (r.active) {
+      const Vec3 normal =
+          sim.contacts().slot_geometry(sim.elements(), sim.neighbors(), r.slot).normal;
       phi += normal * normal.transpose();
       ++n;
     }
@@ -82,11 +79,11 @@ std::vector<double> contact_normal_forces(const Simulation& sim) {
   // Sorted by the pair's stable ids, so the file does not depend on the slot order (which
   // follows the store's reorderings).
   std::vector<std::pair<PairKey, double>> keyed;
-  const auto& active = sim.contacts().active();
-  const auto& fn = sim.contacts().normal_force();
   const auto& pairs = sim.neighbors().pairs();
-  for (std::size_t k = 0; k < active.size(); ++k)
-    if (active[k]) keyed.emplace_back(pair_key(sim.elements(), pairs[k].i, pairs[k].j), fn[k]);
+  for (const PairResult& r : sim.contacts().touching())
+    if (r.active)
+      keyed.emplace_back(pair_key(sim.elements(), pairs[r.slot].i, pairs[r.slot].j),
+                         r.normal_force);
   std::sort(keyed.begin(), keyed.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<double> out;

@@ -99,7 +99,7 @@ void mark_touching(const Simulation& sim, std::vector<std::uint8_t>& pair,
   const ElementStore& s = sim.elements();
   const auto& pairs = sim.neighbors().pairs();
   for (std::size_t q = 0; q < pairs.size(); ++q) {
-    if (!sim.contacts().active()[q]) continue;
+    if (!sim.contacts().active(q)) continue;
     pair[static_cast<std::size_t>(s.fiber[pairs[q].i])] = 1;
     pair[static_cast<std::size_t>(s.fiber[pairs[q].j])] = 1;
   }

@@ -90,7 +90,7 @@ TEST_CASE("a sphere rolling along a fiber crosses its joints with one contact an
     r.y = s.position[sphere].y();
     const auto& pairs = sim.neighbors().pairs();
     for (std::size_t q = 0; q < pairs.size(); ++q)
-      if (sim.contacts().active()[q]) r.element = pairs[q].i == sphere ? pairs[q].j : pairs[q].i;
+      if (sim.contacts().active(q)) r.element = pairs[q].i == sphere ? pairs[q].j : pairs[q].i;
     steps.push_back(r);
   }
 

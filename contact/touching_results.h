@@ -1,0 +1,153 @@
+// Per-step results of the items of a contact loop (pair slots, joint terms) stored for the
+// items that touch only. About a third to a half of the listed items touch in a dense
+// packing; storing a force, a point and flags for every item cost ~60 bytes per item, most
+// of it never written. Here each item keeps a 4-byte index into one compact list of the
+// touching items' results (kNone when it is apart), and the list holds the results in
+// ascending item order.
+//
+// The loop is parallel over contiguous chunks of items, one per thread, ascending with the
+// thread number (the chunks of schedule(static)). Thread 0 appends the results of its
+// touching items to the list itself; every other thread appends to its own buffer. After a
+// barrier the buffers are laid end to end behind thread 0's part in thread order (a prefix
+// sum over the thread counts), which is ascending item order on any thread count, and each
+// thread adds its offset to the indices of its chunk. On one thread nothing is copied.
+// The list and the buffers keep their capacity from step to step and grow (by a quarter)
+// only when a step has more touching items than any step before: no allocation in the
+// steady state. Their storage is default-initialised, so the spare capacity is not
+// resident until it is used.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/headroom.h"
+#include "core/memory_bytes.h"
+
+// For the caller's lambda, the body of evaluate()'s loop: GCC does not inline a body as
+// large as a contact's geometry and law into the loop by itself and calls it once per item
+// (measured: 2 % more instructions per step than the same body written in the loop).
+#define FIBERDEM_ALWAYS_INLINE __attribute__((always_inline))
+
+namespace fiberdem {
+
+template <class Result>
+class TouchingResults {
+ public:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  /// After every neighbor-list rebuild: `items` items, none with a result.
+  void reset(std::size_t items) {
+    reserve_with_headroom(index_, items);
+    index_.assign(items, kNone);
+    list_.size = 0;
+  }
+
+  /// Runs touches(k, result) for every item k: it returns whether item k touches this step
+  /// and, when it does, has filled `result` (otherwise `result` is discarded). Parallel
+  /// over contiguous chunks when `parallel`.
+  template <class Touches>
+  void evaluate(bool parallel, Touches&& touches);
+
+  std::size_t items() const { return index_.size(); }
+  /// Position of item k's result in the list, or kNone when k is apart.
+  std::uint32_t index(std::size_t k) const { return index_[k]; }
+  /// The touching items' results, ascending item order.
+  std::span<const Result> list() const { return {list_.data.get(), list_.size}; }
+  std::span<Result> list() { return {list_.data.get(), list_.size}; }
+  const Result& operator[](std::uint32_t position) const { return list_.data[position]; }
+  /// Item capacity of the index and result capacity of the list (for the memory audit).
+  std::size_t item_capacity() const { return index_.capacity(); }
+  std::size_t result_capacity() const { return list_.capacity; }
+  /// Bytes of the per-item index (capacity).
+  std::size_t index_bytes() const { return capacity_bytes(index_); }
+  /// Bytes of the list and the threads' buffers (capacities).
+  std::size_t result_bytes() const {
+    std::size_t bytes = list_.capacity * sizeof(Result);
+    for (const Buffer& b : spill_)
+      bytes += b.capacity * sizeof(Result);
+    return bytes + capacity_bytes(spill_) + capacity_bytes(counts_);
+  }
+
+ private:
+  // One cache line per header: each thread appends to its own.
+  struct alignas(64) Buffer {
+    std::unique_ptr<Result[]> data;
+    std::size_t size = 0, capacity = 0;
+    // Room for at least `needed` results, keeping the first `size`; a quarter to spare.
+    void grow(std::size_t needed) {
+      if (needed <= capacity) return;
+      const std::size_t cap = needed + needed / 4 + 256;
+      std::unique_ptr<Result[]> bigger(new Result[cap]);  // default-initialised: not touched
+      std::copy(data.get(), data.get() + size, bigger.get());
+      data = std::move(bigger);
+      capacity = cap;
+    }
+  };
+
+  std::vector<std::uint32_t> index_;  // per item: position in list_, or kNone
+  Buffer list_;                       // thread 0's results, then all of them laid end to end
+  std::vector<Buffer> spill_;         // thread t > 0 appends to spill_[t - 1]
+  std::vector<std::size_t> counts_;   // results per thread of the last evaluate()
+};
+
+template <class Result>
+template <class Touches>
+void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(index_.size());
+  const std::size_t max_threads = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
+  if (spill_.size() + 1 < max_threads) spill_.resize(max_threads - 1);
+  if (counts_.size() < max_threads) counts_.resize(max_threads);
+#pragma omp parallel if (parallel && max_threads > 1)
+  {
+    const std::ptrdiff_t threads = omp_get_num_threads(), me = omp_get_thread_num();
+    const std::ptrdiff_t lo = n * me / threads, hi = n * (me + 1) / threads;
+    Buffer& out = me == 0 ? list_ : spill_[static_cast<std::size_t>(me - 1)];
+    // Locals, so that the stores of the loop body (byte stores may alias anything) do not
+    // force them to be reloaded.
+    Result* data = out.data.get();
+    std::size_t size = 0, capacity = out.capacity;
+    std::uint32_t* index = index_.data();
+    for (std::ptrdiff_t k = lo; k < hi; ++k) {
+      if (size == capacity) {
+        out.size = size;
+        out.grow(size + 1);
+        data = out.data.get();
+        capacity = out.capacity;
+      }
+      index[k] = touches(static_cast<std::size_t>(k), data[size])
+                     ? static_cast<std::uint32_t>(size++)
+                     : kNone;
+    }
+    out.size = size;
+    counts_[static_cast<std::size_t>(me)] = size;
+    if (threads > 1) {
+#pragma omp barrier
+#pragma omp single
+      {
+        std::size_t total = 0;
+        for (std::ptrdiff_t t = 0; t < threads; ++t)
+          total += counts_[static_cast<std::size_t>(t)];
+        list_.grow(total);  // keeps thread 0's part
+        list_.size = total;
+      }  // implicit barrier
+      if (me > 0) {
+        std::size_t base = 0;
+        for (std::ptrdiff_t t = 0; t < me; ++t)
+          base += counts_[static_cast<std::size_t>(t)];
+        std::copy(out.data.get(), out.data.get() + out.size, list_.data.get() + base);
+        const std::uint32_t offset = static_cast<std::uint32_t>(base);
+        for (std::ptrdiff_t k = lo; k < hi; ++k)
+          if (index[k] != kNone) index[k] += offset;
+      }
+    }
+  }
+}
+
+}  // namespace fiberdem
