@@ -43,6 +43,14 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   }
 
   const std::size_t n = terms_.size();
+  // push_back doubles the capacity when it has to grow: back to a quarter of headroom (only
+  // at the rebuilds where the terms outgrew every earlier list).
+  if (terms_.capacity() > n + n / 2) {
+    std::vector<JointTerm> fit;
+    fit.reserve(n + n / 4);
+    fit.assign(terms_.begin(), terms_.end());
+    terms_.swap(fit);
+  }
   reserve_with_headroom(state_, n);
   reserve_with_headroom(touching_, n);
   state_.assign(n, PairState{});

@@ -59,12 +59,14 @@ namespace fiberdem {
 /// One term of the inclusion-exclusion: body i is always the joint sphere of element
 /// joint_i and joint_i+1; body j is element j, or (both_joints) the joint sphere of j and
 /// j+1. Weight -1 for a joint against an element, +1 for two joints.
+/// The flag shares j's word (8 bytes a term, not 12).
 struct JointTerm {
   std::uint32_t joint_i = 0;
-  std::uint32_t j = 0;
-  bool both_joints = false;
+  std::uint32_t j : 31 = 0;
+  bool both_joints : 1 = false;
   double weight() const { return both_joints ? 1.0 : -1.0; }
 };
+static_assert(sizeof(JointTerm) == 8, "JointTerm packs both_joints into j's word");
 
 class JointContacts {
  public:
