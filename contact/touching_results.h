@@ -11,6 +11,13 @@
 // barrier the buffers are laid end to end behind thread 0's part in thread order (a prefix
 // sum over the thread counts), which is ascending item order on any thread count, and each
 // thread adds its offset to the indices of its chunk. On one thread nothing is copied.
+// The chunks are balanced by cost, not by count, so that the threads, which meet at the
+// barrier, finish together: a touching item counts as kTouchingCost items that are apart
+// (a touching contact runs the geometry and the law, ~3 000 instructions; an apart one
+// stops at a bounding-sphere or axis test, ~100). After each evaluate() the chunk ends
+// move to where the last step's cost, taken as even inside each chunk, is split evenly;
+// at a rebuild they scale with the number of items. Where the chunks end never changes a
+// result: each item's result is its own and the list is in item order whatever the chunks.
 // The list and the buffers keep their capacity from step to step and grow (by a quarter)
 // only when a step has more touching items than any step before: no allocation in the
 // steady state. Their storage is default-initialised, so the spare capacity is not
@@ -44,6 +51,12 @@ class TouchingResults {
 
   /// After every neighbor-list rebuild: `items` items, none with a result.
   void reset(std::size_t items) {
+    // Keep the balance: the items of a new list are in the same order (by element).
+    const std::ptrdiff_t old_items = static_cast<std::ptrdiff_t>(index_.size());
+    if (old_items > 0)
+      for (std::ptrdiff_t& end : ends_)
+        end = end * static_cast<std::ptrdiff_t>(items) / old_items;
+    if (!ends_.empty()) ends_.back() = static_cast<std::ptrdiff_t>(items);
     reserve_with_headroom(index_, items);
     index_.assign(items, kNone);
     list_.size = 0;
@@ -95,7 +108,53 @@ class TouchingResults {
   Buffer list_;                       // thread 0's results, then all of them laid end to end
   std::vector<Buffer> spill_;         // thread t > 0 appends to spill_[t - 1]
   std::vector<std::size_t> counts_;   // results per thread of the last evaluate()
+  // Chunk ends of the next evaluate(): thread t takes [ends_[t-1], ends_[t]).
+  std::vector<std::ptrdiff_t> ends_;
+  std::vector<double> bounds_, cost_;  // scratch of rebalance()
+  int teams_ = 0;                      // threads of the last evaluate()'s team
+
+  void chunk_ends(std::size_t threads);
+  void rebalance(std::size_t threads);
 };
+
+/// The cost of a touching item, in items that are apart (see above).
+inline constexpr double kTouchingCost = 20.0;
+
+template <class Result>
+void TouchingResults<Result>::chunk_ends(std::size_t threads) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(index_.size());
+  if (ends_.size() == threads && ends_.back() == n) return;
+  ends_.resize(threads);
+  for (std::size_t t = 0; t < threads; ++t)
+    ends_[t] = n * static_cast<std::ptrdiff_t>(t + 1) / static_cast<std::ptrdiff_t>(threads);
+}
+
+template <class Result>
+void TouchingResults<Result>::rebalance(std::size_t threads) {
+  // The cumulative cost at the chunk ends of this evaluate(), then each new end where
+  // the cost, linear inside each old chunk, reaches its share: O(threads), no pass over
+  // the items. Repeated every step it follows the packing as it changes.
+  bounds_.assign(threads + 1, 0.0);
+  cost_.assign(threads + 1, 0.0);
+  for (std::size_t t = 0; t < threads; ++t) {
+    bounds_[t + 1] = static_cast<double>(ends_[t]);
+    cost_[t + 1] = cost_[t] + (bounds_[t + 1] - bounds_[t]) +
+                   (kTouchingCost - 1.0) * static_cast<double>(counts_[t]);
+  }
+  const double total = cost_[threads];
+  if (!(total > 0.0)) return;
+  std::size_t c = 0;
+  for (std::size_t t = 0; t + 1 < threads; ++t) {
+    const double target = total * static_cast<double>(t + 1) / static_cast<double>(threads);
+    while (c + 1 < threads && cost_[c + 1] < target)
+      ++c;
+    const double span = cost_[c + 1] - cost_[c];
+    const double frac = span > 0.0 ? (target - cost_[c]) / span : 0.0;
+    const double end = bounds_[c] + frac * (bounds_[c + 1] - bounds_[c]);
+    ends_[t] = std::clamp(static_cast<std::ptrdiff_t>(std::llround(end)),
+                          t == 0 ? std::ptrdiff_t{0} : ends_[t - 1], ends_.back());
+  }
+}
 
 template <class Result>
 template <class Touches>
@@ -104,10 +163,15 @@ void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
   const std::size_t max_threads = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
   if (spill_.size() + 1 < max_threads) spill_.resize(max_threads - 1);
   if (counts_.size() < max_threads) counts_.resize(max_threads);
+  if (max_threads > 1) chunk_ends(max_threads);
 #pragma omp parallel if (parallel && max_threads > 1)
   {
     const std::ptrdiff_t threads = omp_get_num_threads(), me = omp_get_thread_num();
-    const std::ptrdiff_t lo = n * me / threads, hi = n * (me + 1) / threads;
+    if (me == 0) teams_ = static_cast<int>(threads);
+    // A team smaller than asked for (never in practice) takes equal chunks.
+    const bool balanced = max_threads > 1 && static_cast<std::size_t>(threads) == max_threads;
+    const std::ptrdiff_t lo = me == 0 ? 0 : balanced ? ends_[me - 1] : n * me / threads;
+    const std::ptrdiff_t hi = balanced ? ends_[me] : n * (me + 1) / threads;
     Buffer& out = me == 0 ? list_ : spill_[static_cast<std::size_t>(me - 1)];
     // Locals, so that the stores of the loop body (byte stores may alias anything) do not
     // force them to be reloaded.
@@ -148,6 +212,7 @@ void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
       }
     }
   }
+  if (max_threads > 1 && static_cast<std::size_t>(teams_) == max_threads) rebalance(max_threads);
 }
 
 }  // namespace fiberdem
