@@ -42,6 +42,7 @@ std::vector<double> WallContacts::normal_forces() const {
 
 std::size_t WallContacts::memory_bytes() const {
   std::size_t bytes = offsets_.capacity() * sizeof(std::uint32_t) +
+                      normal_axis_.capacity() * sizeof(int) +
                       (contacts_.capacity() + scratch_.capacity()) * sizeof(WallContact) +
                       buffers_.capacity() * sizeof(Buffer);
   for (const Buffer& b : buffers_)

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -76,6 +77,9 @@ class WallContacts {
 
  private:
   std::size_t walls_ = 0;
+  // Per wall, the coordinate k whose unit vector (or its negative) is the wall's normal, or
+  // -1 for a tilted wall; refreshed at every compute() (walls may be turned between calls).
+  std::vector<int> normal_axis_;
   std::vector<std::uint32_t> offsets_;  // element e's contacts: [offsets_[e], offsets_[e+1])
   std::vector<WallContact> contacts_;   // sorted by (element, wall, end)
   // New contacts of each thread's chunk; one cache line per header, as each thread
@@ -112,6 +116,25 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const std::size_t max_threads = static_cast<std::size_t>(omp_get_max_threads());
   if (buffers_.size() < max_threads) buffers_.resize(max_threads);
+  // Axis-aligned walls (every box wall): the height (x - p).n of a point is then exactly
+  // n_k (x_k - p_k), since the other terms of the dot product are (x_j - p_j) * 0 = +-0 and
+  // adding a zero changes no nonzero value (a zero height may differ in sign only, which no
+  // comparison sees). The same bits as the dot product for the decisions below, at a third of
+  // its cost.
+  normal_axis_.resize(nw);
+  for (std::size_t w = 0; w < nw; ++w) {
+    const Vec3& normal = walls[w].plane.normal;
+    normal_axis_[w] = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(normal[k]) == 1.0 && normal[(k + 1) % 3] == 0.0 && normal[(k + 2) % 3] == 0.0)
+        normal_axis_[w] = k;
+    }
+  }
+  const auto height_of = [&](const Vec3& x, std::size_t w) {
+    const Plane& plane = walls[w].plane;
+    const int k = normal_axis_[w];
+    return k >= 0 ? plane.normal[k] * (x[k] - plane.point[k]) : (x - plane.point).dot(plane.normal);
+  };
   std::size_t total = 0;
 #pragma omp parallel if (parallel_worth(n))
   {
@@ -120,6 +143,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
     const std::ptrdiff_t lo = n * me / threads, hi = n * (me + 1) / threads;
     std::vector<WallContact>& out = buffers_[static_cast<std::size_t>(me)].contacts;
     out.clear();
+    ContactGeometry sphere;  // a sphere's wall contact, every field rewritten when touching
     for (std::ptrdiff_t e = lo; e < hi; ++e) {
       Capsule c{s.position[e], Vec3::UnitZ(), s.half_length[e], s.radius[e]};
       bool have_axis = false;  // the axis (a quaternion rotation) only when some wall is near
@@ -128,12 +152,42 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
       std::uint32_t old = offsets_[e];
       const std::uint32_t old_end = offsets_[e + 1];
       for (std::size_t w = 0; w < nw; ++w) {
+        // Centre farther from the plane than the half length plus the radius: neither end
+        // can touch; skip the geometry. For a sphere this is the touching test itself
+        // (overlap = r - height > 0 exactly when height < r).
+        const double height = height_of(c.centre, w);
+        if (c.half_length == 0.0 ? !(height < c.radius) : !(height <= c.half_length + c.radius))
+          continue;
+        // `old` only moves forward as w grows, so it is advanced here, for the walls that are
+        // near, instead of at every wall.
         while (old < old_end && std::size_t{contacts_[old].wall} < w)
           ++old;
-        // Centre farther from the plane than the half length plus the radius: neither end
-        // can touch; skip the geometry.
-        const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
-        if (!(height <= c.half_length + c.radius)) continue;
+        if (c.half_length == 0.0) {
+          // A sphere: segment_plane's one end contact, written straight into `sphere`
+          // (touching_sphere_plane: the same bits without the axis), and what the general
+          // path below does for one contact at end 0 (mass share m, the old contact of end
+          // 0 of this wall if any, on_wall = 0 - force).
+          if (!touching_sphere_plane(c.centre, c.radius, walls[w].plane, sphere)) continue;
+          const bool had =
+              old < old_end && std::size_t{contacts_[old].wall} == w && contacts_[old].end == 0;
+          const RelativeMotion motion = relative_motion(
+              sphere, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
+          const auto r =
+              model.force(sphere, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
+          WallContact& rec = out.emplace_back();
+          rec.state = r.state;
+          rec.normal_force = r.normal_force;
+          rec.stiffness = r.normal_stiffness;
+          rec.element = static_cast<std::uint32_t>(e);
+          rec.wall = static_cast<std::uint16_t>(w);
+          rec.end = 0;
+          f += r.force_on_i;
+          t += r.torque_on_i;
+          Vec3 on_wall = Vec3::Zero();
+          on_wall -= r.force_on_i;
+          rec.on_wall = {on_wall.x(), on_wall.y(), on_wall.z()};
+          continue;
+        }
         if (!have_axis) {
           c.axis = body_axis(s.orientation[e]);
           have_axis = true;

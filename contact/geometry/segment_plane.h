@@ -10,7 +10,9 @@
 // history can be keyed by (element, wall, end) and survives the other end lifting off.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "contact/capsule_shape.h"
 #include "contact/contact_geometry.h"
@@ -31,5 +33,34 @@ struct PlaneContacts {
 /// Touching end contacts of capsule c (body i) against plane (body j), in end order.
 /// lever_j is measured from plane.point (walls do not rotate; it is not used for torque).
 PlaneContacts segment_plane(const Capsule& c, const Plane& plane);
+
+/// segment_plane for a sphere of centre `centre` and radius r (a capsule of half length 0,
+/// whose only end is its centre: axis_point(c, 0) = centre + 0 axis): when it touches the
+/// plane, writes every field of out as segment_plane's contact[0] and returns true, else
+/// returns false and leaves out alone. The same arithmetic in the same order, without the
+/// axis (bit-identical, tested; the one exception is a centre coordinate that is exactly
+/// -0.0, which segment_plane's + 0 axis may turn into +0.0). Inline, so that the wall pass
+/// writes a sphere's geometry straight into its local.
+inline bool touching_sphere_plane(const Vec3& centre, double radius, const Plane& plane,
+                                  ContactGeometry& out) {
+  const double overlap = radius - (centre - plane.point).dot(plane.normal);
+  if (!(overlap > 0.0)) return false;
+  out.touching = true;
+  out.normal = -plane.normal;
+  out.overlap = overlap;
+  out.point = centre - (radius - 0.5 * overlap) * plane.normal;
+  out.lever_i = out.point - centre;
+  out.lever_j = out.point - plane.point;
+  out.s = 0.0;
+  out.t = 0.0;
+  out.pattern = ContactPattern::end_wall;
+  out.crossing_sine = 0.0;
+  out.cap_weight_i = 1.0;
+  out.cap_weight_j = 1.0;
+  out.curvature_min = out.curvature_max = 1.0 / radius;
+  out.line_length = 2.0 * std::sqrt(overlap * std::max(2.0 * radius - overlap, radius));
+  out.line_depth_integral = out.line_length * overlap;
+  return true;
+}
 
 }  // namespace fiberdem

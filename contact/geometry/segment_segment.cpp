@@ -16,15 +16,17 @@ namespace {
 // with the cross-product form of the line parameter, any clamped choice is within
 // h sin(theta) < 1e-12 h of the true distance there.
 constexpr double kParallelSin2 = 1e-24;
-// |Q - P| below this fraction of r_i + r_j: the axes meet and (Q - P) has no direction
-// worth trusting (its round-off is ~1e-16 of the coordinates).
-constexpr double kMeetingFraction = 1e-9;
-// Below this anisotropy (K_max - K_min)/(K_max + K_min) of the relative curvature (i.e.
-// K_max/K_min < 1.5) the chord is blended towards the isotropic estimate (see below).
-constexpr double kIsotropyBlend = 0.2;
-// Anisotropy below which the chord's blend weight (anisotropy / kIsotropyBlend) is taken
-// as zero and the chord is not searched.
-constexpr double kNegligibleAnisotropy = 1e-12 * kIsotropyBlend;
+// detail::kMeetingFraction (segment_segment.h): |Q - P| below this fraction of r_i + r_j:
+// the axes meet and (Q - P) has no direction worth trusting (its round-off is ~1e-16 of the
+// coordinates).
+using detail::kMeetingFraction;
+// detail::kIsotropyBlend: below this anisotropy (K_max - K_min)/(K_max + K_min) of the
+// relative curvature (i.e. K_max/K_min < 1.5) the chord is blended towards the isotropic
+// estimate (see below).
+using detail::kIsotropyBlend;
+// detail::kNegligibleAnisotropy: anisotropy below which the chord's blend weight
+// (anisotropy / kIsotropyBlend) is taken as zero and the chord is not searched.
+using detail::kNegligibleAnisotropy;
 
 // Nodes and weights of 4-point Gauss-Legendre on [-1, 1] (exact to degree 7).
 constexpr double kGaussNodes[2] = {0.3399810435848563, 0.8611363115940526};
@@ -65,22 +67,7 @@ AxisPoints closest_on_axes(const Capsule& a, const Capsule& b, const Vec3& axis_
   return p;
 }
 
-// Unit normal when the two axes meet: normal to both axes, sign fixed by a rule that
-// depends on the geometry only (towards the centre of b if that decides, else the largest
-// component positive).
-Vec3 normal_of_meeting_axes(const Capsule& a, const Capsule& b, const Vec3& axis_cross,
-                            double sin2) {
-  Vec3 n = sin2 > kParallelSin2 ? Vec3(axis_cross / std::sqrt(sin2)) : any_perpendicular(a.axis);
-  const double towards_b = n.dot(b.centre - a.centre);
-  if (std::abs(towards_b) > kMeetingFraction * (a.radius + b.radius)) {
-    if (towards_b < 0.0) n = -n;
-  } else {
-    Eigen::Index k;
-    n.cwiseAbs().maxCoeff(&k);
-    if (n[k] < 0.0) n = -n;
-  }
-  return n;
-}
+using detail::normal_of_meeting_axes;
 
 // Squared distance from X = x0 + lambda m to the axis segment of one capsule, as scalar
 // quadratics in lambda. The foot of X on the axis line is at t(lambda) = start + along
@@ -397,6 +384,23 @@ ContactGeometry sphere_sphere(const Capsule& a, const Capsule& b) {
 
 }  // namespace
 
+// Unit normal when the two axes meet: normal to both axes, sign fixed by a rule that
+// depends on the geometry only (towards the centre of b if that decides, else the largest
+// component positive).
+Vec3 detail::normal_of_meeting_axes(const Capsule& a, const Capsule& b, const Vec3& axis_cross,
+                                    double sin2) {
+  Vec3 n = sin2 > kParallelSin2 ? Vec3(axis_cross / std::sqrt(sin2)) : any_perpendicular(a.axis);
+  const double towards_b = n.dot(b.centre - a.centre);
+  if (std::abs(towards_b) > kMeetingFraction * (a.radius + b.radius)) {
+    if (towards_b < 0.0) n = -n;
+  } else {
+    Eigen::Index k;
+    n.cwiseAbs().maxCoeff(&k);
+    if (n[k] < 0.0) n = -n;
+  }
+  return n;
+}
+
 double distance_to_axis(const Capsule& c, const Vec3& x) {
   const double u = std::clamp((x - c.centre).dot(c.axis), -c.half_length, c.half_length);
   return (x - (c.centre + u * c.axis)).norm();
@@ -409,13 +413,7 @@ AxisParameters closest_axis_parameters(const Capsule& a, const Capsule& b) {
           b.half_length > 0.0 ? p.w / b.half_length : 0.0};
 }
 
-bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out) {
-  if (a.half_length == 0.0 && b.half_length == 0.0) {
-    // Spheres: touching is radius_sum - |centre distance| > 0 in sphere_sphere.
-    if (!(a.radius + b.radius - (b.centre - a.centre).norm() > 0.0)) return false;
-    out = sphere_sphere(a, b);
-    return true;
-  }
+bool touching_geometry_general(const Capsule& a, const Capsule& b, ContactGeometry& out) {
   const AxisStep step = axis_step(a, b);
   if (!(step.radius_sum - step.distance > 0.0)) return false;
   out = segment_segment_from(a, b, step);

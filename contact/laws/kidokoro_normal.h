@@ -78,6 +78,12 @@ struct KidokoroNormal {
   double effective_radius(const ContactGeometry& g) const {
     const double product = g.curvature_min * g.curvature_max;
     if (!(product > 0.0)) return std::numeric_limits<double>::infinity();
+    // Isotropic K (spheres, end caps, walls): q = 1 gives c = 1 exactly (either form), and in
+    // binary floating point the square root of a rounded square is the number itself
+    // (sqrt(fl(K K)) = K for K > 0 whose square neither overflows nor underflows, i.e. any
+    // radius between 1e-150 and 1e150 m), so c c / sqrt(K K) is 1/K: the same bits without
+    // the ratio, the factor and the root (tested).
+    if (g.curvature_min == g.curvature_max) return 1.0 / g.curvature_min;
     const double c = params.form == HertzForm::elliptical
                          ? elliptic_hertz_factor(g.curvature_max / g.curvature_min)
                          : 1.0;
