@@ -153,11 +153,10 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
       const std::uint32_t old_end = offsets_[e + 1];
       for (std::size_t w = 0; w < nw; ++w) {
         // Centre farther from the plane than the half length plus the radius: neither end
-        // can touch; skip the geometry. For a sphere this is the touching test itself
-        // (overlap = r - height > 0 exactly when height < r).
+        // can touch; skip the geometry. (For a sphere, at height = r exactly the geometry
+        // below finds no overlap.)
         const double height = height_of(c.centre, w);
-        if (c.half_length == 0.0 ? !(height < c.radius) : !(height <= c.half_length + c.radius))
-          continue;
+        if (!(height <= c.half_length + c.radius)) continue;
         // `old` only moves forward as w grows, so it is advanced here, for the walls that are
         // near, instead of at every wall.
         while (old < old_end && std::size_t{contacts_[old].wall} < w)

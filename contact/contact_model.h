@@ -48,8 +48,14 @@ struct ContactModel {
         tangential(typename Tangential::Params(m)) {}
 
   /// mass_eff = m_i m_j/(m_i + m_j) (m_i against a wall); dt = the time step, s.
-  ContactResult force(const ContactGeometry& g, const RelativeMotion& motion,
-                      const PairState& state, double mass_eff, double dt) const {
+  /// Always inlined: at its few call sites (the pair, joint and wall passes) the geometry,
+  /// motion and result then stay local to the loop instead of going through memory (for
+  /// spheres, whose geometry is inline too, about a tenth of a contact's instructions); the
+  /// arithmetic is the same, and so are the bits.
+  [[gnu::always_inline]] inline ContactResult force(const ContactGeometry& g,
+                                                    const RelativeMotion& motion,
+                                                    const PairState& state, double mass_eff,
+                                                    double dt) const {
     ContactResult r;
     if (!g.touching) return r;
     const NormalForce elastic = normal.force(g);
