@@ -154,9 +154,12 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     // closest axis points decide before any more of the geometry is computed (a third to
     // a half of the listed pairs are apart).
     const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
-    ContactGeometry g;
-    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach ||
-        !touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
+    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
+      history_.touching[k] = 0;
+      return false;
+    }
+    ContactGeometry g;  // here, not above: pairs that are apart skip its initialisation
+    if (!touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
       history_.touching[k] = 0;
       return false;
     }
