@@ -5,6 +5,7 @@
 
 #include "core/headroom.h"
 #include "core/memory_bytes.h"
+#include "core/parallel.h"
 
 namespace fiberdem {
 
@@ -40,7 +41,11 @@ void PairHistory::remap(const NeighborList& list, const ElementStore& s) {
   reserve_with_headroom(touching, pairs.size());
   state.assign(pairs.size(), PairState{});
   touching.assign(pairs.size(), 0);
-  for (std::size_t k = 0; k < pairs.size(); ++k)
+  // Each slot looks up its own key (a binary search of the saved states): parallel, the
+  // largest serial part of a rebuild before.
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
+  for (std::ptrdiff_t k = 0; k < n; ++k)
     touching[k] = saved_.find(pair_key(s, pairs[k].i, pairs[k].j), state[k]) ? 1 : 0;
 }
 

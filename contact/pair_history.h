@@ -15,6 +15,7 @@
 
 #include "contact/pair_state.h"
 #include "core/element_store.h"
+#include "core/headroom.h"
 #include "core/neighbor_list.h"
 
 namespace fiberdem {
@@ -38,6 +39,13 @@ class SavedStates {
   void save(const std::vector<PairState>& state, const std::vector<std::uint8_t>& touching,
             KeyOf key_of) {
     saved_.clear();
+    // Room for exactly the touching states first (plus headroom): growing by doubling
+    // while saving left up to twice their size of freed blocks resident at every rebuild,
+    // the peak of a run (case c: 196 -> 104 B per element).
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < state.size(); ++k)
+      count += touching[k];
+    reserve_with_headroom(saved_, count);
     for (std::size_t k = 0; k < state.size(); ++k)
       if (touching[k]) saved_.emplace_back(key_of(k), state[k]);
     sort();

@@ -96,7 +96,9 @@ class TouchingResults {
     // Room for at least `needed` results, keeping the first `size`; a quarter to spare.
     void grow(std::size_t needed) {
       if (needed <= capacity) return;
-      const std::size_t cap = needed + needed / 4 + 256;
+      // At least double: the first steps grow a list from nothing, and growing by a
+      // quarter at a time left four times its size of freed blocks resident.
+      const std::size_t cap = std::max(needed + needed / 4 + 256, 2 * capacity);
       std::unique_ptr<Result[]> bigger(new Result[cap]);  // default-initialised: not touched
       std::copy(data.get(), data.get() + size, bigger.get());
       data = std::move(bigger);
