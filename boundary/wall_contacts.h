@@ -107,6 +107,20 @@ std::array<double, 2> end_mass_shares(const Model& model, const PlaneContacts& p
   return {mass * s0 / (s0 + s1), mass * s1 / (s0 + s1)};
 }
 
+/// Appends the record of one touching (element, wall, end) contact with its law's result.
+template <class Result>
+inline WallContact& append(std::vector<WallContact>& out, const Result& r, std::ptrdiff_t e,
+                           std::size_t w, std::uint8_t end) {
+  WallContact& rec = out.emplace_back();
+  rec.state = r.state;
+  rec.normal_force = r.normal_force;
+  rec.stiffness = r.normal_stiffness;
+  rec.element = static_cast<std::uint32_t>(e);
+  rec.wall = static_cast<std::uint16_t>(w);
+  rec.end = end;
+  return rec;
+}
+
 template <class Model>
 void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Model& model,
                            double dt) {
@@ -173,13 +187,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
               sphere, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
           const auto r =
               model.force(sphere, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
-          WallContact& rec = out.emplace_back();
-          rec.state = r.state;
-          rec.normal_force = r.normal_force;
-          rec.stiffness = r.normal_stiffness;
-          rec.element = static_cast<std::uint32_t>(e);
-          rec.wall = static_cast<std::uint16_t>(w);
-          rec.end = 0;
+          WallContact& rec = append(out, r, e, w, 0);
           f += r.force_on_i;
           t += r.torque_on_i;
           Vec3 on_wall = Vec3::Zero();
@@ -209,13 +217,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
                                                         walls[w].velocity, Vec3::Zero());
           const auto r =
               model.force(g, motion, had ? contacts_[h].state : PairState{}, mass[k], dt);
-          WallContact& rec = out.emplace_back();
-          rec.state = r.state;
-          rec.normal_force = r.normal_force;
-          rec.stiffness = r.normal_stiffness;
-          rec.element = static_cast<std::uint32_t>(e);
-          rec.wall = static_cast<std::uint16_t>(w);
-          rec.end = end;
+          append(out, r, e, w, end);
           f += r.force_on_i;
           t += r.torque_on_i;
           on_wall -= r.force_on_i;

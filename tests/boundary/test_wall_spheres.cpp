@@ -15,59 +15,13 @@
 #include "boundary/wall_contacts.h"
 #include "contact/contact_material.h"
 #include "contact/contact_model.h"
+#include "tests/boundary/wall_reference.h"
 
 using namespace fiberdem;
 
 namespace {
 
 constexpr double kE = 6.35e6, kNu = 0.45, kRho = 1261.0, kDt = 1e-5;
-
-// The general path of the pass for any element, forces added to the store, walls' totals
-// summed in element then wall order.
-struct Reference {
-  using Key = std::tuple<std::int64_t, std::size_t, int>;
-  std::map<Key, PairState> history;
-
-  void compute(ElementStore& s, std::vector<Wall>& walls, const FiberContactModel& model) {
-    std::map<Key, PairState> next;
-    for (Wall& wall : walls) {
-      wall.force.setZero();
-      wall.normal_stiffness = 0.0;
-      wall.contacts = 0;
-    }
-    for (std::size_t e = 0; e < s.size(); ++e) {
-      const Capsule c{s.position[e], body_axis(s.orientation[e]), s.half_length[e], s.radius[e]};
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (std::size_t w = 0; w < walls.size(); ++w) {
-        const double height = (c.centre - walls[w].plane.point).dot(walls[w].plane.normal);
-        if (!(height <= c.half_length + c.radius)) continue;
-        const PlaneContacts pc = segment_plane(c, walls[w].plane);
-        if (pc.count == 0) continue;
-        const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
-        Vec3 on_wall = Vec3::Zero();
-        for (int k = 0; k < pc.count; ++k) {
-          const Key key{s.id[e], w, pc.end[k]};
-          const auto old = history.find(key);
-          const RelativeMotion motion = relative_motion(
-              pc.contact[k], s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
-          const auto r =
-              model.force(pc.contact[k], motion, old == history.end() ? PairState{} : old->second,
-                          mass[k], kDt);
-          next[key] = r.state;
-          f += r.force_on_i;
-          t += r.torque_on_i;
-          on_wall -= r.force_on_i;
-          walls[w].normal_stiffness += r.normal_stiffness;
-          ++walls[w].contacts;
-        }
-        walls[w].force += on_wall;
-      }
-      s.force[e] += f;
-      s.torque[e] += t;
-    }
-    history.swap(next);
-  }
-};
 
 }  // namespace
 
@@ -117,7 +71,8 @@ TEST_CASE("wall contacts of spheres match the general capsule path bit for bit",
       wall.velocity = 0.01 * wall.plane.normal;  // the walls move too
     WallContacts wc;
     wc.reset(s.size(), walls.size());
-    Reference ref;
+    // The general capsule path (the axis, the dot-product height, end_mass_shares).
+    test::WallReference ref;
     std::vector<double> out;  // every force, torque and wall total of every step
     std::size_t touching = 0;
     for (int step = 0; step < steps; ++step) {
