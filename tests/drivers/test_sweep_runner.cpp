@@ -159,7 +159,9 @@ TEST_CASE("sweep through the binary: bad case reported, SIGKILL then --resume, t
           "--jobs", "1", "--threads", "1", nullptr);
     _exit(127);
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // The wait ends as soon as the first result file exists (a second or two); the deadline
+  // only bounds a hang. 60 s was once too short on a machine loaded 3x over its cores.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
   while (std::chrono::steady_clock::now() < deadline &&
          (!fs::exists(out) || result_files_in(out).empty()))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
