@@ -154,7 +154,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
   {
     // The chunks of schedule(static): contiguous, ascending with the thread number.
     const std::ptrdiff_t threads = omp_get_num_threads(), me = omp_get_thread_num();
-    const std::ptrdiff_t lo = n * me / threads, hi = n * (me + 1) / threads;
+    const auto [lo, hi] = thread_share(n, me, threads);
     std::vector<WallContact>& out = buffers_[static_cast<std::size_t>(me)].contacts;
     out.clear();
     ContactGeometry sphere;  // a sphere's wall contact, every field rewritten when touching

@@ -74,11 +74,6 @@ class ContactPass {
     const std::uint32_t q = results_.index(k);
     return q != kNoResult && results_[q].active != 0;
   }
-  /// After compute(): the result of slot k, or nullptr when it is apart.
-  const PairResult* result(std::size_t k) const {
-    const std::uint32_t q = results_.index(k);
-    return q != kNoResult ? &results_[q] : nullptr;
-  }
   /// The geometry of slot k as compute() saw it (computed again: for measurements, which
   /// ask at sample times; the store must be as compute() left it). Body i is the element
   /// of lower stable id.

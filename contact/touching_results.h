@@ -36,6 +36,7 @@
 
 #include "core/headroom.h"
 #include "core/memory_bytes.h"
+#include "core/parallel.h"
 
 // For the caller's lambda, the body of evaluate()'s loop: GCC does not inline a body as
 // large as a contact's geometry and law into the loop by itself and calls it once per item
@@ -128,7 +129,8 @@ void TouchingResults<Result>::chunk_ends(std::size_t threads) {
   if (ends_.size() == threads && ends_.back() == n) return;
   ends_.resize(threads);
   for (std::size_t t = 0; t < threads; ++t)
-    ends_[t] = n * static_cast<std::ptrdiff_t>(t + 1) / static_cast<std::ptrdiff_t>(threads);
+    ends_[t] =
+        thread_share(n, static_cast<std::ptrdiff_t>(t), static_cast<std::ptrdiff_t>(threads)).end;
 }
 
 template <class Result>
@@ -172,8 +174,9 @@ void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
     if (me == 0) teams_ = static_cast<int>(threads);
     // A team smaller than asked for (never in practice) takes equal chunks.
     const bool balanced = max_threads > 1 && static_cast<std::size_t>(threads) == max_threads;
-    const std::ptrdiff_t lo = me == 0 ? 0 : balanced ? ends_[me - 1] : n * me / threads;
-    const std::ptrdiff_t hi = balanced ? ends_[me] : n * (me + 1) / threads;
+    const ItemRange even = thread_share(n, me, threads);
+    const std::ptrdiff_t lo = !balanced ? even.begin : me == 0 ? 0 : ends_[me - 1];
+    const std::ptrdiff_t hi = balanced ? ends_[me] : even.end;
     Buffer& out = me == 0 ? list_ : spill_[static_cast<std::size_t>(me - 1)];
     // Locals, so that the stores of the loop body (byte stores may alias anything) do not
     // force them to be reloaded.
