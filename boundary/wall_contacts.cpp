@@ -51,6 +51,15 @@ std::vector<double> WallContacts::normal_forces() const {
   return out;
 }
 
+Dissipation WallContacts::dissipated() const {
+  Dissipation d;
+  for (const WallContact& c : contacts_) {
+    d.damping += c.damped;
+    d.friction += c.slipped;
+  }
+  return d;
+}
+
 std::size_t WallContacts::memory_bytes() const {
   std::size_t bytes = offsets_.capacity() * sizeof(std::uint32_t) +
                       normal_axis_.capacity() * sizeof(int) +

@@ -31,6 +31,7 @@
 
 #include "boundary/wall.h"
 #include "contact/capsule_shape.h"
+#include "contact/dissipation.h"
 #include "contact/pair_state.h"
 #include "contact/relative_motion.h"
 #include "core/element_store.h"
@@ -45,6 +46,8 @@ struct WallContact {
   std::array<double, 3> on_wall{};  ///< force of this element on this wall (both ends), N
   double normal_force = 0.0;        ///< f_n, N
   double stiffness = 0.0;           ///< S_n, N/m
+  double damped = 0.0;              ///< energy damping took in the last pass, J
+  double slipped = 0.0;             ///< energy Coulomb slip took in the last pass, J
   std::uint32_t element = 0;        ///< index in the store
   std::uint16_t wall = 0;           ///< index in the wall list
   std::uint8_t end = 0;             ///< axis end, 0 or 1
@@ -74,6 +77,13 @@ class WallContacts {
   /// Normal force of every touching wall contact after the last compute(), N, in
   /// (element, wall, end) order.
   std::vector<double> normal_forces() const;
+  /// Energy the wall contacts dissipated in the last compute(), J, in list order.
+  Dissipation dissipated() const;
+  /// Elastic energy stored in the wall contacts now (the store and walls as compute() left
+  /// them), J, their geometry computed again.
+  template <class Model>
+  double elastic_energy(const ElementStore& store, const std::vector<Wall>& walls,
+                        const Model& model) const;
   /// Bytes held by the offsets, the list and the per-thread buffers (capacities), for the
   /// memory audit.
   std::size_t memory_bytes() const;
@@ -118,6 +128,8 @@ inline WallContact& append(std::vector<WallContact>& out, const Result& r, std::
   rec.state = r.state;
   rec.normal_force = r.normal_force;
   rec.stiffness = r.normal_stiffness;
+  rec.damped = r.damped;
+  rec.slipped = r.slipped;
   rec.element = static_cast<std::uint32_t>(e);
   rec.wall = static_cast<std::uint16_t>(w);
   rec.end = end;
@@ -268,6 +280,21 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
     wall.normal_stiffness += c.stiffness;
     wall.contacts += 1;
   }
+}
+
+template <class Model>
+double WallContacts::elastic_energy(const ElementStore& s, const std::vector<Wall>& walls,
+                                    const Model& model) const {
+  double u = 0.0;
+  for (const WallContact& c : contacts_) {
+    const std::size_t e = c.element;
+    const Capsule capsule{s.position[e], body_axis(s.orientation[e]), s.half_length[e],
+                          s.radius[e]};
+    const PlaneContacts pc = segment_plane(capsule, walls[c.wall].plane);
+    for (int k = 0; k < pc.count; ++k)
+      if (pc.end[k] == c.end) u += model.elastic_energy(pc.contact[k], c.state);
+  }
+  return u;
 }
 
 }  // namespace fiberdem

@@ -15,6 +15,7 @@
 
 #include "contact/contact_geometry.h"
 #include "contact/contact_material.h"
+#include "contact/dissipation.h"
 #include "contact/laws/kidokoro_normal.h"
 #include "contact/laws/mindlin_tangential.h"
 #include "contact/laws/tsuji_damping.h"
@@ -31,6 +32,10 @@ struct ContactResult {
   double normal_force = 0.0;        ///< f_n >= 0, N (total, damped and clipped)
   double normal_stiffness = 0.0;    ///< S_n, N/m (for time-step and wall-servo estimates)
   bool sliding = false;             ///< the Coulomb limit was active
+  /// Energy the contact took out of the bodies' motion in this step, J (docs/physics.md,
+  /// "Energy balance"): normal and tangential damping, and Coulomb slip.
+  double damped = 0.0;
+  double slipped = 0.0;
 };
 
 template <class Normal, class Damping, class Tangential>
@@ -70,7 +75,20 @@ struct ContactModel {
     r.normal_force = normal_total.total;
     r.normal_stiffness = elastic.stiffness;
     r.sliding = friction.sliding;
+    // The normal force beyond the elastic one, f_n - F_n (damping and the clip), does work
+    // (f_n - F_n) v_n on the bodies.
+    r.damped =
+        -(normal_total.total - elastic.force) * motion.normal_velocity * dt + friction.damped;
+    r.slipped = friction.slipped;
     return r;
+  }
+
+  /// Elastic energy stored in a contact of geometry g whose spring is `state` (the state
+  /// force() returned for it), J: the normal law's potential plus the tangential spring's.
+  double elastic_energy(const ContactGeometry& g, const PairState& state) const {
+    if (!g.touching) return 0.0;
+    const NormalForce elastic = normal.force(g);
+    return normal.energy(elastic, g.overlap) + tangential.energy(elastic, state);
   }
 };
 

@@ -22,6 +22,10 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   for (std::size_t k = 0; k < n; ++k)
     swapped_[k] = s.id[list.pairs()[k].i] > s.id[list.pairs()[k].j] ? 1 : 0;
   results_.reset(n);
+  if (tracking_) {
+    damped_.resize(n);
+    slipped_.resize(n);
+  }
   axis_.resize(s.size());
   contacts_per_element_.assign(s.size(), 0);
 }
@@ -107,7 +111,25 @@ ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const Neighbor
 
 std::size_t ContactPass::memory_bytes() const {
   return capacity_bytes(swapped_) + results_.index_bytes() + capacity_bytes(axis_) +
-         capacity_bytes(contacts_per_element_);
+         capacity_bytes(contacts_per_element_) + capacity_bytes(damped_) + capacity_bytes(slipped_);
+}
+
+void ContactPass::track_energy(bool on) {
+  tracking_ = on;
+  damped_.assign(on ? swapped_.size() : 0, 0.0);
+  slipped_.assign(on ? swapped_.size() : 0, 0.0);
+  joints_.track_energy(on);
+}
+
+Dissipation ContactPass::dissipated() const {
+  Dissipation d;
+  if (!tracking_) return d;
+  for (const PairResult& r : results_.list()) {
+    d.damping += damped_[r.slot];
+    d.friction += slipped_[r.slot];
+  }
+  d += joints_.dissipated();
+  return d;
 }
 
 std::size_t ContactPass::active_count() const {

@@ -106,6 +106,19 @@ class ContactPass {
   /// The joint terms of this step.
   const JointContacts& joints() const { return joints_; }
   std::size_t active_count() const;
+
+  /// Energy bookkeeping (docs/physics.md, "Energy balance"). With it on, compute() keeps
+  /// what every touching slot and joint term took out of the motion in its step (two
+  /// doubles a listed slot and term, held only while on).
+  void track_energy(bool on);
+  /// After compute() with tracking on: the energy the element contacts dissipated in that
+  /// step, summed over the touching slots in ascending order, then the joint terms.
+  Dissipation dissipated() const;
+  /// Elastic energy stored in the element contacts now (the store as compute() left it),
+  /// J: every touching slot and the weighted joint terms, their geometry computed again.
+  template <class Model>
+  double elastic_energy(const ElementStore& store, const NeighborList& list,
+                        const Model& model) const;
   /// Slots the per-slot arrays have room for, and touching slots the result list has room
   /// for (capacities, for the memory audit).
   std::size_t slot_capacity() const { return results_.item_capacity(); }
@@ -129,6 +142,8 @@ class ContactPass {
   TouchingResults<PairResult> results_;
   std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
+  bool tracking_ = false;
+  std::vector<double> damped_, slipped_;  ///< per slot, valid for the touching ones
 };
 
 /// Bit of ContactPass's clamped flags: the closest point on side `side` of a slot
@@ -190,11 +205,24 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     out.slot = static_cast<std::uint32_t>(k);
     out.clamped = clamped_flags(g, swapped_[k]);
     out.active = 1;  // find_active() drops the joint duplicates
+    if (tracking_) {
+      damped_[k] = r.damped;
+      slipped_[k] = r.slipped;
+    }
     return true;
   });
   if (s.fiber_count() != s.size()) find_active(s, list);
   gather(s, list);
   joints_.compute(s, axis_, model, dt);
+}
+
+template <class Model>
+double ContactPass::elastic_energy(const ElementStore& s, const NeighborList& list,
+                                   const Model& model) const {
+  double u = 0.0;
+  for (const PairResult& r : results_.list())
+    u += model.elastic_energy(slot_geometry(s, list, r.slot), history_.state[r.slot]);
+  return u + joints_.elastic_energy(s, axis_, model);
 }
 
 }  // namespace fiberdem

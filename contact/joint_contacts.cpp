@@ -60,6 +60,10 @@ void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) 
   state_.assign(n, PairState{});
   touching_.assign(n, 0);
   results_.reset(n);
+  if (tracking_) {
+    damped_.resize(n);
+    slipped_.resize(n);
+  }
   for (std::size_t k = 0; k < n; ++k)
     touching_[k] = saved_.find(key(s, terms_[k]), state_[k]) ? 1 : 0;
 
@@ -127,6 +131,23 @@ void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
   }
 }
 
+void JointContacts::track_energy(bool on) {
+  tracking_ = on;
+  damped_.assign(on ? terms_.size() : 0, 0.0);
+  slipped_.assign(on ? terms_.size() : 0, 0.0);
+}
+
+Dissipation JointContacts::dissipated() const {
+  Dissipation d;
+  if (!tracking_) return d;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    if (!touching_[k]) continue;
+    d.damping += terms_[k].weight() * damped_[k];
+    d.friction += terms_[k].weight() * slipped_[k];
+  }
+  return d;
+}
+
 std::size_t JointContacts::touching_count() const {
   return static_cast<std::size_t>(
       std::accumulate(touching_.begin(), touching_.end(), std::size_t{0}));
@@ -135,7 +156,8 @@ std::size_t JointContacts::touching_count() const {
 std::size_t JointContacts::memory_bytes() const {
   return capacity_bytes(terms_) + capacity_bytes(state_) + capacity_bytes(touching_) +
          results_.index_bytes() + results_.result_bytes() + capacity_bytes(entry_offsets_) +
-         capacity_bytes(entries_) + saved_.memory_bytes();
+         capacity_bytes(entries_) + saved_.memory_bytes() + capacity_bytes(damped_) +
+         capacity_bytes(slipped_);
 }
 
 }  // namespace fiberdem

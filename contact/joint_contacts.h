@@ -45,6 +45,7 @@
 
 #include "contact/capsule_shape.h"
 #include "contact/contact_geometry.h"
+#include "contact/dissipation.h"
 #include "contact/geometry/segment_segment.h"
 #include "contact/joint_neighbors.h"
 #include "contact/pair_history.h"
@@ -89,6 +90,15 @@ class JointContacts {
   /// Per term, after compute(): whether it touched this step.
   const std::vector<std::uint8_t>& touching() const { return touching_; }
   std::size_t touching_count() const;
+
+  /// Energy bookkeeping, as ContactPass::track_energy().
+  void track_energy(bool on);
+  /// After compute() with tracking on: the weighted energy the terms dissipated, J.
+  Dissipation dissipated() const;
+  /// Weighted elastic energy of the touching terms now, J (their geometry computed again).
+  template <class Model>
+  double elastic_energy(const ElementStore& store, const std::vector<Vec3>& axis,
+                        const Model& model) const;
   /// Bytes held (capacities).
   std::size_t memory_bytes() const;
 
@@ -124,6 +134,8 @@ class JointContacts {
   std::vector<std::uint32_t> entry_offsets_;
   std::vector<std::uint32_t> entries_;
   SavedStates saved_;  // between save() and on_rebuild()
+  bool tracking_ = false;
+  std::vector<double> damped_, slipped_;  ///< per term, unweighted, valid for the touching ones
 };
 
 /// The joint sphere of elements e and e+1: centre (E1 + E2)/2, the mean radius.
@@ -146,18 +158,28 @@ inline void joint_motion(const ElementStore& s, const std::vector<Vec3>& axis, s
   mass = 0.5 * (s.mass[e] + s.mass[f]);
 }
 
+/// The two bodies of term t: its joint sphere, and the element or the other joint sphere.
+inline std::array<Capsule, 2> term_bodies(const ElementStore& s, const std::vector<Vec3>& axis,
+                                          const JointTerm& t) {
+  return {joint_sphere(s, axis, t.joint_i),
+          t.both_joints ? joint_sphere(s, axis, t.j) : contact_capsule(s, axis[t.j], t.j)};
+}
+
+/// Whether the bodies of a term touch; fills g when they do.
+inline bool term_touching(const std::array<Capsule, 2>& bodies, ContactGeometry& g) {
+  const Capsule &a = bodies[0], &b = bodies[1];
+  const double reach = a.radius + b.half_length + b.radius;
+  return (a.centre - b.centre).squaredNorm() <= reach * reach && touching_geometry(a, b, g);
+}
+
 template <class Model>
 void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, const Model& model,
                             double dt) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(terms_.size());
   results_.evaluate(parallel_worth(n), [&](std::size_t k, Result& out) FIBERDEM_ALWAYS_INLINE {
     const JointTerm& t = terms_[k];
-    const Capsule a = joint_sphere(s, axis, t.joint_i);
-    const Capsule b =
-        t.both_joints ? joint_sphere(s, axis, t.j) : contact_capsule(s, axis[t.j], t.j);
-    const double reach = a.radius + b.half_length + b.radius;
     ContactGeometry g;
-    if ((a.centre - b.centre).squaredNorm() > reach * reach || !touching_geometry(a, b, g)) {
+    if (!term_touching(term_bodies(s, axis, t), g)) {
       touching_[k] = 0;
       return false;
     }
@@ -178,9 +200,26 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
     touching_[k] = 1;
     out.force_i = t.weight() * r.force_on_i;
     out.point = g.point;
+    if (tracking_) {
+      damped_[k] = r.damped;
+      slipped_[k] = r.slipped;
+    }
     return true;
   });
   gather(s, axis);
+}
+
+template <class Model>
+double JointContacts::elastic_energy(const ElementStore& s, const std::vector<Vec3>& axis,
+                                     const Model& model) const {
+  double u = 0.0;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    if (!touching_[k]) continue;
+    ContactGeometry g;
+    if (term_touching(term_bodies(s, axis, terms_[k]), g))
+      u += terms_[k].weight() * model.elastic_energy(g, state_[k]);
+  }
+  return u;
 }
 
 }  // namespace fiberdem

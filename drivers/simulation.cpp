@@ -160,6 +160,7 @@ Simulation::Simulation(const ExperimentConfig& config, SimulationSetup setup)
   global_damping_ = config_.global_damping;
   wall_contacts_.reset(elements_.size(), walls_.size());
   time_step_ = select_time_step(config_, elements_, bonds_, walls_);
+  if (config_.output.energy_balance) track_energy(true);
   compute_forces();
 }
 
@@ -181,6 +182,8 @@ Simulation::Simulation(const ExperimentConfig& config, SimulationState state)
   contacts_.restore_history(elements_, neighbors_, std::move(state.pair_history),
                             std::move(state.joint_history));
   wall_contacts_.restore(elements_.size(), walls_.size(), std::move(state.wall_contacts));
+  if (state.track_energy) track_energy(true);
+  ledger_ = state.energy;
 }
 
 SimulationState Simulation::state() const {
@@ -200,6 +203,8 @@ SimulationState Simulation::state() const {
   s.reorder_interval = reorder_interval_;
   s.last_reorder = last_reorder_;
   s.reorders = reorders_;
+  s.track_energy = tracking_energy_;
+  s.energy = ledger_;
   return s;
 }
 
@@ -262,9 +267,11 @@ void Simulation::step() {
   Clock::time_point t = Clock::now();
   kick(elements_, 0.5 * dt);
   drift(elements_, dt);
+  const double wall_power_before = tracking_energy_ ? wall_power() : 0.0;
   move_walls(walls_, dt);
   lap(t, times_.integration);
   compute_forces();
+  if (tracking_energy_) account_energy(dt, wall_power_before);
   t = Clock::now();
   kick(elements_, 0.5 * dt);
   lap(t, times_.integration);
@@ -285,6 +292,59 @@ double Simulation::kinetic_energy() const {
 
 double Simulation::bond_energy() const {
   return fiberdem::bond_energy(elements_, bonds_);
+}
+
+void Simulation::track_energy(bool on) {
+  tracking_energy_ = on;
+  contacts_.track_energy(on);
+  bonds_.damping_power.assign(on ? bonds_.size() : 0, 0.0);
+}
+
+double Simulation::wall_power() const {
+  // Wall::force is the force of the elements on the wall; the wall's on them is its negative.
+  double p = 0.0;
+  for (const Wall& w : walls_)
+    p -= w.force.dot(w.velocity);
+  return p;
+}
+
+void Simulation::account_energy(double dt, double wall_power_before) {
+  // Forces of a step are evaluated at the new positions with the half-kicked velocities:
+  // the dissipation rates are midpoint values over the step, and the walls' work is the
+  // trapezoid of their power at the two force passes (the wall velocity is constant within
+  // a step).
+  ledger_.boundary_work += 0.5 * dt * (wall_power_before + wall_power());
+  Dissipation d = contacts_.dissipated();
+  d += wall_contacts_.dissipated();
+  ledger_.contact_damping += d.damping;
+  ledger_.friction += d.friction;
+  ledger_.bond_damping += dt * bond_damping_power(bonds_);
+  const ElementStore& s = elements_;
+  const bool loads = s.has_external_loads();
+  if (global_damping_ == 0.0 && !loads) return;
+  double damping = 0.0, work = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.fixed[i]) continue;
+    if (global_damping_ != 0.0)
+      damping += global_damping_ * (s.mass[i] * s.velocity[i].squaredNorm() +
+                                    s.angular_velocity[i].dot(spin_momentum(s, i)));
+    if (loads)
+      work +=
+          s.external_force[i].dot(s.velocity[i]) + s.external_torque[i].dot(s.angular_velocity[i]);
+  }
+  ledger_.global_damping += dt * damping;
+  ledger_.load_work += dt * work;
+}
+
+EnergyBalance Simulation::energy_balance() const {
+  EnergyBalance b;
+  b.ledger = ledger_;
+  b.kinetic = kinetic_energy();
+  b.bond_elastic = bond_energy();
+  b.contact_elastic = contacts_.elastic_energy(elements_, neighbors_, element_model_) +
+                      wall_contacts_.elastic_energy(elements_, walls_, wall_model_);
+  b.gravity_potential = gravity_energy();
+  return b;
 }
 
 double Simulation::gravity_energy() const {

@@ -15,6 +15,7 @@
 #include "contact/contact_model.h"
 #include "contact/contact_pass.h"
 #include "core/element_store.h"
+#include "core/energy_ledger.h"
 #include "core/neighbor_list.h"
 #include "core/time_step.h"
 #include "fiber/bond_store.h"
@@ -111,13 +112,28 @@ class Simulation {
   /// Elastic energy of the bonds in the present configuration (that of the last force
   /// evaluation: the positions do not move after it within a step), J.
   double bond_energy() const;
-  /// Work done so far by the constant external forces/torques and gravity is not tracked;
-  /// potential energy of gravity, -sum m g.x, J.
+  /// Potential energy of gravity, -sum m g.x, J.
   double gravity_energy() const;
+
+  /// Energy bookkeeping (docs/physics.md, "Energy balance"; output.energy_balance turns it
+  /// on from the start). While on, every step adds to energy_ledger() what the walls and
+  /// loads supplied and what damping and friction dissipated. It costs two doubles per
+  /// listed contact slot and a serial sum over the touching ones each step. Turning it on
+  /// keeps the ledger's totals; the first step after counts from then on.
+  void track_energy(bool on);
+  bool tracks_energy() const { return tracking_energy_; }
+  const EnergyLedger& energy_ledger() const { return ledger_; }
+  /// The ledger with the energies stored now (contact energies evaluated again: a pass
+  /// over the touching contacts, for samples, not for every step).
+  EnergyBalance energy_balance() const;
 
  private:
   void make_contact_models();
   void compute_forces();
+  /// Power the walls deliver to the elements through the forces of the last wall pass, W.
+  double wall_power() const;
+  /// Adds one step's supply and dissipation to the ledger (after compute_forces()).
+  void account_energy(double dt, double wall_power_before);
   using Clock = std::chrono::steady_clock;
   /// Adds the time since `since` to `slot` and returns now.
   static Clock::time_point lap(Clock::time_point since, double& slot) {
@@ -141,6 +157,8 @@ class Simulation {
   std::uint64_t steps_ = 0;
   PhaseTimes times_;
   std::uint64_t reorder_interval_ = 0, last_reorder_ = 0, reorders_ = 0;
+  bool tracking_energy_ = false;
+  EnergyLedger ledger_;
 };
 
 /// Verlet skin used by default: half the smallest element radius, m.

@@ -54,6 +54,12 @@ void write_triaxial_progress(h5::File& f, const TriaxialProgress& p) {
   f.write_dataset(g + "/prescribed", std::vector<double>(p.prescribed.begin(), p.prescribed.end()),
                   {6});
   f.write_dataset(g + "/integral", std::vector<double>(p.integral.begin(), p.integral.end()), {6});
+  std::vector<std::int64_t> sides;
+  for (const CrossingMonitor::Side& s : p.crossings.sides)
+    sides.insert(sides.end(), {s.i, s.j, std::int64_t{s.sign}});
+  f.write_dataset(g + "/crossing_sides", sides, {p.crossings.sides.size(), 3});
+  f.write_attribute(g, "crossing_max_overlap_ratio", p.crossings.max_overlap_ratio);
+  f.write_attribute(g, "crossing_flips", p.crossings.flips);
 }
 
 TriaxialProgress read_triaxial_progress(const h5::File& f) {
@@ -92,6 +98,11 @@ TriaxialProgress read_triaxial_progress(const h5::File& f) {
     p.prescribed[w] = prescribed[w];
     p.integral[w] = integral[w];
   }
+  const std::vector<std::int64_t> sides = f.read_ints(g + "/crossing_sides");
+  for (std::size_t k = 0; k + 2 < sides.size(); k += 3)
+    p.crossings.sides.push_back({sides[k], sides[k + 1], static_cast<std::int8_t>(sides[k + 2])});
+  p.crossings.max_overlap_ratio = number("crossing_max_overlap_ratio");
+  p.crossings.flips = static_cast<std::uint64_t>(count("crossing_flips"));
   return p;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundary/triaxial_box.h"
+#include "drivers/crossing_monitor.h"
 #include "drivers/triaxial_experiment.h"
 #include "io/h5_file.h"
 #include "io/xdmf_writer.h"
@@ -29,6 +30,7 @@ struct TriaxialProgress {
   std::uint64_t compression_steps = 0;  ///< steps of compression done
   std::uint64_t next_bond_sample = 0;   ///< bond-force samples written
   std::vector<XdmfSnapshot> snapshots;  ///< snapshots written
+  CrossingMonitor::State crossings;     ///< the interpenetration monitor's count
   // The box.
   std::array<int, 6> control{};  ///< WallControl of each BoxWall
   std::array<double, 6> prescribed{}, integral{};

@@ -12,6 +12,7 @@
 
 #include "boundary/triaxial_box.h"
 #include "core/reorder.h"
+#include "drivers/crossing_monitor.h"
 #include "drivers/interrupt.h"
 #include "drivers/measurements.h"
 #include "drivers/packing_generator.h"
@@ -394,6 +395,8 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
   int snapshots = static_cast<int>(xdmf_snapshots.size());
 
   auto strain_now = [&] { return (h0 - box.size().z()) / h0; };
+  std::optional<EnergyBalance> compression_start_energy, last_energy;
+  CrossingMonitor crossings(run_state.crossings);
   auto sample = [&](double strain) {
     out.append_scalar("time", sim.time() - prep_time);
     out.append_scalar("strain", strain);
@@ -411,6 +414,24 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     out.append_row("box_size", {size.x(), size.y(), size.z()}, {3});
     const Eigen::Matrix3d fabric = fabric_tensor(sim);
     out.append_row("fabric", std::vector<double>(fabric.data(), fabric.data() + 9), {3, 3});
+    crossings.sample(sim);
+    out.append_scalar("overlap_max", crossings.overlap_ratio());
+    out.append_scalar("crossing_flips", static_cast<double>(crossings.flips()));
+    if (sim.tracks_energy()) {
+      const EnergyBalance e = sim.energy_balance();
+      if (strain == 0.0) compression_start_energy = e;
+      last_energy = e;
+      out.append_scalar("energy/boundary_work", e.ledger.boundary_work);
+      out.append_scalar("energy/load_work", e.ledger.load_work);
+      out.append_scalar("energy/contact_damping", e.ledger.contact_damping);
+      out.append_scalar("energy/friction", e.ledger.friction);
+      out.append_scalar("energy/bond_damping", e.ledger.bond_damping);
+      out.append_scalar("energy/global_damping", e.ledger.global_damping);
+      out.append_scalar("energy/kinetic", e.kinetic);
+      out.append_scalar("energy/bond_elastic", e.bond_elastic);
+      out.append_scalar("energy/contact_elastic", e.contact_elastic);
+      out.append_scalar("energy/gravity_potential", e.gravity_potential);
+    }
     out.flush();
   };
   auto snapshot = [&](double strain) {
@@ -478,6 +499,7 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     if (k < total && checkpoint_due()) {
       run_state.compression_steps = k;
       run_state.next_bond_sample = next_bond_sample;
+      run_state.crossings = crossings.state();
       checkpoint();
     }
   }
@@ -487,6 +509,16 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
   while (next_bond_sample < config.output.bond_force_strains.size())
     bond_sample(strain_now());
   thermo("done", strain_now());
+  spdlog::info("interpenetration: largest overlap {:.3g} d, {} pairs changed sides between samples",
+               crossings.max_overlap_ratio(), crossings.flips());
+  if (compression_start_energy && last_energy) {
+    const double work = last_energy->supplied() - compression_start_energy->supplied();
+    const double residual = energy_residual(*compression_start_energy, *last_energy);
+    spdlog::info(
+        "energy balance of the compression: walls supplied {:.4g} J, residual {:.3g} J "
+        "({:.2g} % of it)",
+        work, residual, work != 0.0 ? 100.0 * residual / work : 0.0);
+  }
   out.write_final_state(sim.elements());
   finish("completed");
   std::filesystem::remove(checkpoint_path);  // the result is complete: nothing to continue

@@ -81,6 +81,9 @@ struct BondResult {
   Vec3 torque_on_j;    ///< N m, including rho_j x (-F)
   double axial_force;  ///< f_b = F.n, N, positive in tension
   double energy;       ///< elastic energy stored in the four springs, J
+  /// Power the four dampers take out of the relative motion, W (>= 0):
+  /// c_n v_n^2 + c_t |v_t|^2 + c_b |w_t|^2 + c_tw |w_n|^2.
+  double damping_power;
 };
 
 /// Evaluates the bond. rest_rotation is q0 = q_i^-1 q_j in the rest state.
@@ -125,6 +128,9 @@ inline BondResult bond_force(const BondParams& p, const Quat& rest_rotation, con
   r.energy = 0.5 * (p.stiffness_normal * dn * dn + p.stiffness_shear * dt.squaredNorm() +
                     p.stiffness_bend * theta_bend.squaredNorm() +
                     p.stiffness_twist * theta_twist.squaredNorm());
+  r.damping_power = p.damping_normal * vn * vn + p.damping_shear * vt.squaredNorm() +
+                    p.damping_bend * (w_rel - w_n).squaredNorm() +
+                    p.damping_twist * w_n.squaredNorm();
   return r;
 }
 

@@ -43,6 +43,7 @@ void compute_bonds(ElementStore& s, BondStore& b) {
       if (b.active[i]) {
         const BondResult above = bond_result(s, b, static_cast<std::size_t>(i));
         b.axial_force[i] = above.axial_force;
+        if (!b.damping_power.empty()) b.damping_power[i] = above.damping_power;
         f += above.force_on_i;
         t += above.torque_on_i;
         below_force = above.force_on_i;
@@ -52,6 +53,14 @@ void compute_bonds(ElementStore& s, BondStore& b) {
       s.torque[i] += t;
     }
   }
+}
+
+double bond_damping_power(const BondStore& b) {
+  double p = 0.0;
+  if (b.damping_power.empty()) return p;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.active[i]) p += b.damping_power[i];
+  return p;
 }
 
 double bond_energy(const ElementStore& s, const BondStore& b) {

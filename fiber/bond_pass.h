@@ -20,6 +20,9 @@ BondResult bond_result(const ElementStore& store, const BondStore& bonds, std::s
 
 /// Elastic energy stored in all bonds in the store's present configuration, J.
 double bond_energy(const ElementStore& store, const BondStore& bonds);
+/// Damping power of all bonds in the last compute_bonds(), W, in bond order (0 unless
+/// bonds.damping_power is sized).
+double bond_damping_power(const BondStore& bonds);
 
 /// Stability limits of the bond springs (the smallest over all bonds, per mode),
 /// sqrt(m_eff/k)/(1 + 2.93 beta): stretch, shear, bending, twist and the rocking mode of

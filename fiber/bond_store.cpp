@@ -13,7 +13,8 @@ std::size_t BondStore::bond_count() const {
 
 std::size_t BondStore::memory_bytes() const {
   return capacity_bytes(active) + capacity_bytes(param_index) + capacity_bytes(param_table) +
-         capacity_bytes(rest_rotation) + capacity_bytes(axial_force);
+         capacity_bytes(rest_rotation) + capacity_bytes(axial_force) +
+         capacity_bytes(damping_power);
 }
 
 namespace {

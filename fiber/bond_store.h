@@ -24,6 +24,9 @@ struct BondStore {
   /// bond, while forces, torques and energy are evaluated again when asked for:
   /// bond_pass.h's bond_result()).
   std::vector<double> axial_force;
+  /// Damping power of each active bond in the last bond pass, W; empty unless the energy
+  /// is tracked (Simulation::track_energy). Entries of inactive bonds are never read.
+  std::vector<double> damping_power;
 
   std::size_t size() const { return active.size(); }
   const BondParams& params(std::size_t b) const { return param_table[param_index[b]]; }

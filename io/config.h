@@ -77,6 +77,7 @@ struct OutputConfig {
   int thermo_interval = 10000;               ///< steps between thermo lines in the log
   double checkpoint_interval = 0.0;          ///< simulated s between checkpoints; 0 = off
   double checkpoint_wall_minutes = 30.0;     ///< wall-clock minutes between them; 0 = off
+  bool energy_balance = false;               ///< keep and write the energy ledger
   bool operator==(const OutputConfig&) const = default;
 };
 

@@ -148,6 +148,7 @@ OutputConfig parse_output(const YamlReader& o, ExperimentKind kind, double final
   o.read("thermo_interval", c.thermo_interval, 1, kIntMax);
   o.read("checkpoint_interval", c.checkpoint_interval, Interval::at_least(0.0));
   o.read("checkpoint_wall_minutes", c.checkpoint_wall_minutes, Interval::at_least(0.0));
+  o.read("energy_balance", c.energy_balance);
   return c;
 }
 

@@ -351,6 +351,13 @@ void write_simulation_state(h5::File& f, const std::string& g, const SimulationS
   f.write_attribute(g, "reorder_interval", s.reorder_interval);
   f.write_attribute(g, "last_reorder", s.last_reorder);
   f.write_attribute(g, "reorders", s.reorders);
+  if (s.track_energy) {
+    const EnergyLedger& e = s.energy;
+    put(f, g + "/energy_ledger",
+        std::vector<double>{e.boundary_work, e.load_work, e.contact_damping, e.friction,
+                            e.bond_damping, e.global_damping},
+        1);
+  }
 }
 
 SimulationState read_simulation_state(const h5::File& f, const std::string& g) {
@@ -373,6 +380,11 @@ SimulationState read_simulation_state(const h5::File& f, const std::string& g) {
   s.reorder_interval = count("reorder_interval");
   s.last_reorder = count("last_reorder");
   s.reorders = count("reorders");
+  s.track_energy = f.exists(g + "/energy_ledger");
+  if (s.track_energy) {
+    const std::vector<double> e = get(f, g + "/energy_ledger", 1, 6);
+    s.energy = {e[0], e[1], e[2], e[3], e[4], e[5]};
+  }
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include "boundary/wall_contacts.h"
 #include "contact/pair_history.h"
 #include "core/element_store.h"
+#include "core/energy_ledger.h"
 #include "core/neighbor_list.h"
 #include "core/time_step.h"
 #include "fiber/bond_store.h"
@@ -38,6 +39,8 @@ struct SimulationState {
   double global_damping = 0.0;  ///< 1/s
   double skin = 0.0;            ///< m
   std::uint64_t reorder_interval = 0, last_reorder = 0, reorders = 0;
+  bool track_energy = false;  ///< the energy ledger is kept (Simulation::track_energy)
+  EnergyLedger energy;        ///< its totals
 };
 
 /// Writes the state under `group` (e.g. "/simulation").

@@ -111,6 +111,15 @@ struct KidokoroNormal {
     out.effective_radius = out.contact_radius * out.contact_radius / delta;
     return out;
   }
+
+  /// Elastic energy stored at the overlap delta of force(): the potential of the branch
+  /// that is active, (2/5) F_n delta on the Hertz branch ((8/15) E* sqrt(R*) delta^(5/2))
+  /// and (1/2) F_n delta on the line branch (a linear spring at uniform depth). Exact while
+  /// R* and the chord stay as they are; the energy balance (docs/physics.md) measures what
+  /// their change with the configuration leaves over.
+  static double energy(const NormalForce& f, double delta) {
+    return (f.line_contact ? 0.5 : 0.4) * f.force * delta;
+  }
 };
 
 }  // namespace fiberdem

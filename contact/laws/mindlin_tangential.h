@@ -38,6 +38,9 @@ struct TangentialForce {
   PairState state;            ///< the spring after this step
   double stiffness = 0.0;     ///< k_t, N/m
   bool sliding = false;       ///< the Coulomb limit was reached
+  /// Energy taken out of the contact in this step, J (>= 0 but for the rescaled stick case):
+  double damped = 0.0;   ///< by the tangential damping, -F_d . v_t dt
+  double slipped = 0.0;  ///< by Coulomb slip: the work in less the spring's gain
 };
 
 struct MindlinTangential {
@@ -70,15 +73,21 @@ struct MindlinTangential {
     out.stiffness = k_t;
     if (!(k_t > 0.0)) return out;  // no contact area: no spring (state reset)
 
-    const Vec3 spring =
-        transport_spring(state.spring_vector(), g.normal) + motion.tangential_velocity * dt;
+    const Vec3 carried = transport_spring(state.spring_vector(), g.normal);
+    const Vec3 spring = carried + motion.tangential_velocity * dt;
     const Vec3 elastic_force = -k_t * spring;
     const double limit = params.friction * normal_force;
     const double magnitude = elastic_force.norm();
     if (magnitude > limit) {
       out.sliding = true;
       out.force = magnitude > 0.0 ? Vec3(elastic_force * (limit / magnitude)) : Vec3::Zero();
-      out.state = PairState::with_spring(-out.force / k_t);
+      const Vec3 cut = -out.force / k_t;
+      out.state = PairState::with_spring(cut);
+      // What the relative motion put in, -F_t . v_t dt, less what the spring gained. (Not the
+      // trial spring's energy less the cut one's: a trial step k_t v_t dt far above the limit
+      // would count energy that no force ever delivered.)
+      out.slipped = -out.force.dot(motion.tangential_velocity) * dt -
+                    0.5 * k_t * (cut.squaredNorm() - carried.squaredNorm());
       return out;
     }
     out.state = PairState::with_spring(spring);
@@ -86,7 +95,16 @@ struct MindlinTangential {
     out.force = elastic_force - damping * motion.tangential_velocity;
     const double total = out.force.norm();
     if (total > limit) out.force *= limit / total;
+    // The force on j beyond the spring's does work (F_t - F_e) . v_t on the bodies.
+    out.damped = -(out.force - elastic_force).dot(motion.tangential_velocity) * dt;
     return out;
+  }
+
+  /// Elastic energy of the spring of `state` at the contact radius of `elastic`,
+  /// k_t |xi|^2 / 2, J.
+  double energy(const NormalForce& elastic, const PairState& state) const {
+    const double k_t = 8.0 * params.effective_shear_modulus * elastic.contact_radius;
+    return k_t > 0.0 ? 0.5 * k_t * state.spring_vector().squaredNorm() : 0.0;
   }
 };
 

@@ -44,4 +44,18 @@ inline std::string crossed_pile_yaml(const std::string& top, int layers, int per
   return s;
 }
 
+/// The loaded pile of the thread-invariance and energy tests: 5 layers of 20 fibers of 12
+/// elements, 60 mm long (1200 elements, above the size at which loops go parallel), each
+/// with its own velocity, spin, a force on its last element and a torque on its middle one.
+/// `top` as for crossed_pile_yaml.
+inline std::string loaded_pile_yaml(const std::string& top) {
+  return crossed_pile_yaml(top, 5, 20, 12, 0.06, [](int layer, int k) {
+    return PileFiber{static_cast<double>(k), 1e-4 * ((k * 7 + layer * 3) % 5 - 2),
+                     fmt::format("velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"
+                                 "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
+                                 "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]",
+                                 -0.02 * (k % 3), 2.0 * (k % 4))};
+  });
+}
+
 }  // namespace fiberdem::test

@@ -31,7 +31,8 @@ namespace {
 
 // 30 fibers of 4 elements (bonds, joints, their contact terms) with a small skin, so the
 // list rebuilds often and the run drivers' reorderings happen; snapshots and bond-force
-// samples are written in compression. A few seconds on one thread.
+// samples are written in compression, and the energy ledger is kept. A few seconds on one
+// thread.
 const char* kRestartTriaxial = R"(name: restart
 experiment: triaxial
 seed: 5
@@ -49,6 +50,7 @@ output:
   snapshot_strain: 0.05
   bond_force_strains: [0.05, 0.1]
   thermo_interval: 100000
+  energy_balance: true
 )";
 
 std::string arg(const fs::path& p) {
@@ -140,7 +142,8 @@ TEST_CASE(
   const int compared = fiberdem::test::compare_results(one, two);
   CHECK(compared >= 40);
   for (const char* path : {"/timeseries/stress_axial", "/preparation/time", "/snapshots/1",
-                           "/bond_forces/1", "/final/positions", "/analysis"})
+                           "/bond_forces/1", "/final/positions", "/analysis",
+                           "/timeseries/energy/boundary_work", "/timeseries/crossing_flips"})
     CHECK(two.exists(path));
 }
 

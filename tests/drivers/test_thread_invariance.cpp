@@ -42,14 +42,7 @@ contact: {friction: 0.8, wall_friction: 0.4}
 output: {sample_time: 1.0e-3}
 numerics: {neighbor_skin: 2.0e-6}
 )";
-  return test::crossed_pile_yaml(top, 5, 20, 12, 0.06, [](int layer, int k) {
-    return test::PileFiber{
-        static_cast<double>(k), 1e-4 * ((k * 7 + layer * 3) % 5 - 2),
-        fmt::format("velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"
-                    "       forces: [{{element: 11, force: [0, 1.0e-4, -2.0e-4]}}],\n"
-                    "       torques: [{{element: 6, torque: [1.0e-6, 0, 0]}}]",
-                    -0.02 * (k % 3), 2.0 * (k % 4))};
-  });
+  return test::loaded_pile_yaml(top);
 }
 
 void compare_group(const h5::File& a, const h5::File& b, const std::string& group, int& compared) {

@@ -24,16 +24,7 @@ using namespace fiberdem::validation;
 
 TEST_CASE("energy is conserved with all damping off", "[validation][energy]") {
   SingleThread one_thread;
-  // 10 elements (d = 1 mm, 41 mm long) on a gentle 3-D curve y = s^2/2, z = 0.3 s^2 + s^3
-  // (s in m): bends of ~0.004 rad per joint in two planes. Free-free first bending mode ~40 Hz; 0.5
-  // s is ~20 of its periods.
-  std::string nodes;
-  const int n = 10;
-  const double h = 0.004, r = 0.0005;
-  for (int k = 0; k <= n; ++k) {
-    const double s = r + k * h - 0.0205;  // centred
-    nodes += (k ? ", " : "") + yaml(Vec3(s, 0.5 * s * s, 0.3 * s * s + s * s * s));
-  }
+  const std::string nodes = bent_fiber_nodes();  // ~20 bending periods in 0.5 s
   SceneMaterial m;
   const double duration = 0.5;
   const std::string text = scene_header(m, duration, 0.0) +

@@ -67,6 +67,20 @@ inline std::string yaml(double x) {
   return o.str();
 }
 
+/// The nodes of a gently bent free fiber: 10 elements (d = 1 mm, 41 mm long) on the 3-D
+/// curve y = s^2/2, z = 0.3 s^2 + s^3 (s in m, centred), bends of ~0.004 rad per joint in
+/// two planes. Released with rest: straight it vibrates; free-free first bending mode ~40 Hz.
+inline std::string bent_fiber_nodes() {
+  std::string nodes;
+  const int n = 10;
+  const double h = 0.004, r = 0.0005;
+  for (int k = 0; k <= n; ++k) {
+    const double s = r + k * h - 0.0205;
+    nodes += (k ? ", " : "") + yaml(Vec3(s, 0.5 * s * s, 0.3 * s * s + s * s * s));
+  }
+  return nodes;
+}
+
 /// A number for messages, %g.
 inline std::string label(double x) {
   char buffer[32];
