@@ -2,9 +2,10 @@
 // input is the YAML text of an experiment file, optionally followed by a NUL byte and
 // --set overrides, one per line. Bad input must end in a ConfigError (what `fiberdem`
 // reports with exit status 2); a valid input's recorded YAML must read back as the same
-// experiment. Anything else is a finding: another exception escaping (std::terminate), a
-// crash, a leak, undefined behaviour (the target is built with ASan and UBSan), a round trip
-// that differs (abort).
+// experiment (the same struct, the same YAML text). Anything else is a finding: an exception
+// escaping (another type, or a ConfigError from the recorded YAML; std::terminate), a crash,
+// a leak, undefined behaviour (the target is built with ASan and UBSan), a round trip that
+// differs (abort).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -35,13 +36,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text = input.substr(0, nul);
   const std::vector<std::string> overrides =
       nul == std::string::npos ? std::vector<std::string>{} : lines(input.substr(nul + 1));
+  fiberdem::ExperimentConfig config;
   try {
-    const fiberdem::ExperimentConfig config =
-        fiberdem::parse_experiment(text, "fuzz.yaml", overrides);
-    const fiberdem::ExperimentConfig again = fiberdem::parse_experiment(config.yaml, "fuzz.yaml");
-    if (!(again == config)) std::abort();
+    config = fiberdem::parse_experiment(text, "fuzz.yaml", overrides);
   } catch (const fiberdem::ConfigError&) {
-    // Bad input, reported as such.
+    return 0;  // bad input, reported as such
   }
+  // The recorded YAML of a valid experiment is valid: a ConfigError here is not caught.
+  const fiberdem::ExperimentConfig again = fiberdem::parse_experiment(config.yaml, "fuzz.yaml");
+  if (!(again == config)) std::abort();
   return 0;
 }

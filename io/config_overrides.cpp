@@ -77,7 +77,7 @@ void apply_override(YAML::Node& root, const std::string& dotted_key, const std::
   YAML::Node value;
   try {
     // Without a position: the value is not in the file, so its errors name no line in it.
-    value = without_position(YAML::Load(value_yaml));
+    value = without_position(YAML::Load(normalize_line_breaks(value_yaml)));
   } catch (const YAML::ParserException& e) {
     throw ConfigError(
         file_label, dotted_key, value_yaml,

@@ -27,9 +27,15 @@ bool is_quoted(const YAML::Node& node) {
   return node.Tag() == "!";
 }
 
-// A plain (unquoted) scalar that yaml-cpp reads as a double.
+// A plain (unquoted) scalar that yaml-cpp reads as a double. yaml-cpp's conversion skips
+// trailing white space (`0.1\f` reads as 0.1); in YAML that scalar is a string, and the
+// emitter quotes it, so it would not read back as a number: no white space is a number.
 bool decode_number(const YAML::Node& node, double& out) {
-  return node.IsScalar() && !is_quoted(node) && YAML::convert<double>::decode(node, out);
+  if (!node.IsScalar() || is_quoted(node)) return false;
+  const std::string& s = node.Scalar();
+  if (std::any_of(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c) != 0; }))
+    return false;
+  return YAML::convert<double>::decode(node, out);
 }
 
 // Decimal digits with an optional sign and no leading zero. yaml-cpp's integer conversion
@@ -203,7 +209,21 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-YAML::Node load_yaml_document(const std::string& text, const std::string& file_label) {
+std::string normalize_line_breaks(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+    } else if (i + 1 == text.size() || text[i + 1] != '\n') {
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+YAML::Node load_yaml_document(const std::string& raw_text, const std::string& file_label) {
+  const std::string text = normalize_line_breaks(raw_text);
   // The documents are counted by their starts, not with YAML::LoadAll: on a token where no
   // node can start (a lone `,`), yaml-cpp 0.7's parser reports an empty document again and
   // again without consuming it, and LoadAll loops forever, allocating (yaml-cpp issue 1040;

@@ -60,6 +60,12 @@ std::string written(const YAML::Node& node);
 /// Reads a whole text file; a file that cannot be opened is a ConfigError(path, "", "", why).
 std::string read_text_file(const std::string& path);
 
+/// The text with every line break as LF. YAML reads CR LF and a lone CR as line breaks
+/// (YAML 1.2, section 5.4), yaml-cpp 0.7 only LF and CR LF: without this a lone CR would be
+/// part of a scalar (`0.1\r` read as 0.1, emitted as written, and read back as another
+/// scalar once the emitter's LF follows it). Every text goes through it before yaml-cpp.
+std::string normalize_line_breaks(const std::string& text);
+
 /// Parses one YAML document; invalid YAML or several documents are a ConfigError
 /// (key "", yaml-cpp's line and column in the rule).
 YAML::Node load_yaml_document(const std::string& text, const std::string& file_label);

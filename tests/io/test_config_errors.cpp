@@ -239,6 +239,10 @@ TEST_CASE("fibers and triaxial sections of a triaxial experiment", "[io][config]
        "triaxial.compression_strain_rate", "> 0"},
       {"final strain 1", triaxial("", kFibers, "{confining_pressure: 1, final_strain: 1}"),
        "triaxial.final_strain", "must be in (0, 1)"},
+      // A form feed is no YAML white space: the scalar is the string "1.0e4\f", which the
+      // emitter would quote (the round trip of fuzz/fuzz_experiment.cpp).
+      {"number with a trailing form feed", triaxial("", kFibers, "{confining_pressure: 1.0e4\f}"),
+       "triaxial.confining_pressure", "must be a number, not a string"},
   });
 }
 
