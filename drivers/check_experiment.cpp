@@ -2,13 +2,20 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <omp.h>
+#include <time.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iterator>
+
+#include "boundary/triaxial_box.h"
 #include "core/capsule.h"
 #include "drivers/progress.h"
+#include "drivers/run_options.h"
 #include "drivers/simulation.h"
+#include "drivers/triaxial_experiment.h"
 #include "fiber/fiber_builder.h"
 
 namespace fiberdem {
@@ -36,23 +43,140 @@ ExperimentConfig fibers_as_scene(const ExperimentConfig& c, int fibers, int elem
   return s;
 }
 
-double calibrate_cost(Simulation& sim) {
-  // Up to 400 steps or 0.3 s, whichever comes first; seconds per element-step.
-  const auto t0 = std::chrono::steady_clock::now();
+// CPU seconds of this process so far (all threads).
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds per element-step of `step` run up to `steps` times or 0.3 s of CPU per
+// thread, divided by the threads: the wall time on free cores. CPU time, not wall time,
+// so that a loaded machine does not inflate the estimate (OpenMP threads waiting at a
+// barrier spin, so their CPU time still counts the barrier). The first step (the first
+// neighbor-list build, allocations) is not timed: a run spreads it over all its steps.
+double trial_cost(const std::function<void()>& step, std::size_t elements, int threads,
+                  std::uint64_t steps) {
+  step();
+  const double c0 = process_cpu_seconds();
   std::uint64_t n = 0;
-  double elapsed = 0;
-  while (n < 400 && elapsed < 0.3) {
-    sim.step();
+  double used = 0;
+  while (n < steps && used < 0.3 * threads) {
+    step();
     ++n;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    used = process_cpu_seconds() - c0;
   }
-  return elapsed / (static_cast<double>(n) * std::max<std::size_t>(1, sim.elements().size()));
+  return used / (static_cast<double>(threads) * static_cast<double>(n) *
+                 static_cast<double>(std::max<std::size_t>(1, elements)));
+}
+
+constexpr std::uint64_t kTrialSteps = 400;
+
+// The prepared packing of the Figure 1 runs (three seeds each, docs/reproduction.md):
+// aspect ratio, prepared solid fraction, coordination (2 x inter-fiber contacts / elements).
+struct PreparedPoint {
+  double aspect_ratio, solid_fraction, coordination;
+};
+constexpr PreparedPoint kMeasuredPrepared[] = {{2, 0.573, 5.18},  {4, 0.496, 5.38},
+                                               {7, 0.440, 2.55},  {10, 0.404, 2.32},
+                                               {13, 0.386, 2.20}, {25, 0.362, 1.85}};
+
+// A step of the prepared packing costs more than one of the loose trial packing by the
+// contact pass: with cost(phi) = cost(phi0) * (1 + kDensityCost * (phi / phi0 - 1)), the
+// compression phases of the Figure 1 runs (AR 2 to 25) are within 22 % of trials on their
+// packings (docs/user-guide.md, "Run-time estimates"). Their coordination, 0.9 to 2.7
+// contacts per element, does not order their costs; the solid fraction does.
+constexpr double kDensityCost = 2.0;
+
+// The settling's decay rate in units of the preparation damping (estimate_preparation).
+constexpr double kSettleRate = 2.0;
+
+double density_factor(double fraction, double initial_fraction) {
+  return 1.0 + kDensityCost * (fraction / initial_fraction - 1.0);
+}
+
+// The trial cost of a triaxial config: a few hundred preparation steps on its generated
+// packing (cached by what sets the cost: the packing's geometry and the threads).
+double packing_trial_cost(const ExperimentConfig& c, const CheckReport& r, TrialCache* cache) {
+  const std::string key =
+      fmt::format("{}|{}|{}|{}|{}|{}", c.fibers.aspect_ratio, r.elements_per_fiber, r.fibers,
+                  c.fibers.diameter, c.triaxial.initial_solid_fraction, r.threads);
+  if (cache) {
+    const auto it = cache->find(key);
+    if (it != cache->end()) return it->second;
+  }
+  TriaxialStart start = triaxial_start(c);
+  Simulation sim(start.config, std::move(start.setup));
+  TriaxialBox box(sim.walls());
+  const ServoParams servo = servo_params(start.config, c.triaxial.confining_pressure,
+                                         start.servo_max_speed, sim.elements().mass[0]);
+  sim.set_global_damping(c.triaxial.preparation_damping);
+  const double dt = sim.time_step();
+  const double cost = trial_cost(
+      [&] {
+        box.update_velocities(servo, dt);
+        sim.step();
+      },
+      sim.elements().size(), r.threads, kTrialSteps);
+  if (cache) (*cache)[key] = cost;
+  return cost;
 }
 
 }  // namespace
 
-CheckReport check_experiment(const ExperimentConfig& c, bool calibrate) {
+std::pair<double, double> expected_prepared_state(double ar) {
+  const auto& t = kMeasuredPrepared;
+  const std::size_t n = std::size(t);
+  if (ar <= t[0].aspect_ratio) return {t[0].solid_fraction, t[0].coordination};
+  if (ar >= t[n - 1].aspect_ratio) return {t[n - 1].solid_fraction, t[n - 1].coordination};
+  std::size_t k = 1;
+  while (t[k].aspect_ratio < ar)
+    ++k;
+  const double w =
+      std::log(ar / t[k - 1].aspect_ratio) / std::log(t[k].aspect_ratio / t[k - 1].aspect_ratio);
+  return {(1 - w) * t[k - 1].solid_fraction + w * t[k].solid_fraction,
+          (1 - w) * t[k - 1].coordination + w * t[k].coordination};
+}
+
+PreparationEstimate estimate_preparation(const ExperimentConfig& c, double dt, double side,
+                                         double cap, double prepared_fraction) {
+  const TriaxialConfig& tx = c.triaxial;
+  PreparationEstimate e;
+  e.solid_fraction = std::max(prepared_fraction, tx.initial_solid_fraction);
+  // Closing: the packing is a gas, every servo wall runs at the cap. The lateral sides
+  // close from both ends (2 x cap), the height from the top only, so after a time
+  // tau L0 / cap the volume is (1 - 2 tau)^2 (1 - tau) L0^3: solve for the volume ratio
+  // of the initial to the prepared fraction (bisection: monotone on [0, 1/2]).
+  const double ratio = tx.initial_solid_fraction / e.solid_fraction;
+  double lo = 0.0, hi = 0.5;
+  for (int i = 0; i < 60; ++i) {
+    const double tau = 0.5 * (lo + hi);
+    ((1 - 2 * tau) * (1 - 2 * tau) * (1 - tau) > ratio ? lo : hi) = tau;
+  }
+  const double tau = 0.5 * (lo + hi);
+  e.close_time = tau * side / cap;
+  // Settling: when the packing jams, its rms speed (up to twice the cap in the Figure 1
+  // runs) decays exponentially to the rest criterion speed_ratio x rate x H0. The global
+  // damping gamma and the inelastic contacts take it away at about the same rate: the
+  // measured settling of the Figure 1 runs (AR 2 to 13: 0.08-0.09 s from jamming to rest)
+  // fits a rate 2 gamma (kSettleRate). Without damping the contacts' dissipation is not
+  // modelled and the closing time stands in for the settling.
+  const double rest_speed =
+      tx.preparation_speed_ratio * tx.compression_strain_rate * (1 - tau) * side;
+  const double gamma = tx.preparation_damping > 0 ? tx.preparation_damping : c.global_damping;
+  e.settle_time = cap <= rest_speed ? 0.0
+                  : gamma > 0       ? std::log(cap / rest_speed) / (kSettleRate * gamma)
+                                    : e.close_time;
+  const PreparationCriteria criteria = preparation_criteria(tx, dt);
+  e.hold_time = static_cast<double>(criteria.hold_checks * criteria.check_every) * dt;
+  e.steps = std::min(steps_for(e.close_time + e.settle_time + e.hold_time, dt), criteria.max_steps);
+  return e;
+}
+
+CheckReport check_experiment(const ExperimentConfig& c, const CheckOptions& o) {
   CheckReport r;
+  r.threads = resolve_threads(o.threads, c.threads);
+  omp_set_num_threads(r.threads);
   if (c.experiment == ExperimentKind::scene) {
     Simulation sim(c);
     const ElementStore& s = sim.elements();
@@ -77,8 +201,13 @@ CheckReport check_experiment(const ExperimentConfig& c, bool calibrate) {
     r.time_step = sim.time_step_choice();
     r.steps = steps_for(c.duration, sim.time_step());
     r.simulated_time = c.duration;
-    if (calibrate) r.seconds_per_element_step = calibrate_cost(sim);
-    r.estimate_note = "bonds and integration";
+    if (o.calibrate)
+      r.seconds_per_element_step =
+          trial_cost([&] { sim.step(); }, s.size(), r.threads, kTrialSteps);
+    r.throughput_source = fmt::format("trial of up to {} steps of the scene", kTrialSteps);
+    r.estimate_note = "the whole scene";
+    r.estimated_compression_seconds =
+        r.seconds_per_element_step * static_cast<double>(r.elements) * static_cast<double>(r.steps);
   } else {
     const FibersConfig& f = c.fibers;
     r.elements_per_fiber =
@@ -97,15 +226,31 @@ CheckReport check_experiment(const ExperimentConfig& c, bool calibrate) {
     r.box_size = Vec3::Constant(side);
     r.longest_fiber = f.aspect_ratio * d;
     const int sample_fibers = static_cast<int>(std::min<std::uint64_t>(r.fibers, 20));
-    Simulation sim(fibers_as_scene(c, sample_fibers, r.elements_per_fiber));
-    r.time_step = sim.time_step_choice();
+    Simulation probe(fibers_as_scene(c, sample_fibers, r.elements_per_fiber));
+    r.time_step = probe.time_step_choice();
+    const double dt = r.time_step.time_step;
     r.simulated_time = c.triaxial.final_strain / c.triaxial.compression_strain_rate;
-    r.steps = steps_for(r.simulated_time, r.time_step.time_step);
-    if (calibrate) r.seconds_per_element_step = calibrate_cost(sim);
-    r.estimate_note = "compression phase, bonds and integration only (contacts not yet counted)";
+    r.steps = steps_for(r.simulated_time, dt);
+    const double cap =
+        c.triaxial.servo_max_speed ? *c.triaxial.servo_max_speed : default_servo_max_speed(side);
+    const auto [fraction, z] = expected_prepared_state(f.aspect_ratio);
+    r.preparation = estimate_preparation(c, dt, side, cap, fraction);
+    r.preparation.coordination = z;
+    if (o.calibrate) r.seconds_per_element_step = packing_trial_cost(c, r, o.cache);
+    r.throughput_source =
+        fmt::format("trial of {} preparation steps on the generated packing", kTrialSteps);
+    // The closing is a gas pressed by the walls, as in the trial; the settling, the held
+    // checks and the compression are steps of the prepared packing and denser.
+    const double dense = density_factor(fraction, c.triaxial.initial_solid_fraction);
+    const double steps = static_cast<double>(r.preparation.steps);
+    const double closing_steps = std::min(steps, r.preparation.close_time / dt);
+    const double per_step = r.seconds_per_element_step * static_cast<double>(r.elements);
+    r.compression_seconds_per_element_step = r.seconds_per_element_step * dense;
+    r.estimated_preparation_seconds = per_step * (closing_steps + (steps - closing_steps) * dense);
+    r.estimated_compression_seconds = per_step * dense * static_cast<double>(r.steps);
+    r.estimate_note = "preparation and compression, contacts at the prepared solid fraction";
   }
-  r.estimated_wall_seconds =
-      r.seconds_per_element_step * static_cast<double>(r.elements) * static_cast<double>(r.steps);
+  r.estimated_wall_seconds = r.estimated_preparation_seconds + r.estimated_compression_seconds;
   r.warnings = check_warnings(r);
   return r;
 }
@@ -144,12 +289,39 @@ std::string format_check_report(const ExperimentConfig& c, const CheckReport& r)
   line("stability limit", fmt::format("{:.4g} s", r.time_step.stability_limit));
   for (const TimeStepLimit& l : r.time_step.limits)
     line("  limit", fmt::format("{:<24} {:.4g} s (safety {:.3g})", l.name, l.seconds, l.safety));
-  line(c.experiment == ExperimentKind::scene ? "steps" : "compression steps",
+  const bool triaxial = c.experiment == ExperimentKind::triaxial;
+  if (triaxial) {
+    const PreparationEstimate& p = r.preparation;
+    line("preparation steps",
+         fmt::format("~{} ({:.3g} s simulated: closing {:.3g} s at the servo cap, settling "
+                     "{:.3g} s, held {:.3g} s)",
+                     p.steps, p.close_time + p.settle_time + p.hold_time, p.close_time,
+                     p.settle_time, p.hold_time));
+    line(
+        "expected prepared",
+        fmt::format("solid fraction {:.3f}, coordination {:.2f} (~{:.0f} contacts; Figure 1 "
+                    "runs at AR {:.3g})",
+                    p.solid_fraction, p.coordination,
+                    0.5 * p.coordination * static_cast<double>(r.elements), c.fibers.aspect_ratio));
+  }
+  line(triaxial ? "compression steps" : "steps",
        fmt::format("{} ({:.4g} s simulated)", r.steps, r.simulated_time));
-  if (r.seconds_per_element_step > 0)
+  if (r.seconds_per_element_step > 0) {
+    line("throughput",
+         fmt::format("{:.3g} element-steps/s per run on {} free core{} ({}; process CPU time)",
+                     1.0 / r.seconds_per_element_step, r.threads, r.threads == 1 ? "" : "s",
+                     r.throughput_source));
+    if (triaxial)
+      line("  dense packing", fmt::format("{:.3g} element-steps/s at the prepared fraction",
+                                          1.0 / r.compression_seconds_per_element_step));
     line("estimated run time",
-         fmt::format("{} ({:.3g} element-steps/s; {})", format_duration(r.estimated_wall_seconds),
-                     1.0 / r.seconds_per_element_step, r.estimate_note));
+         triaxial ? fmt::format("{} on free cores (preparation {}, compression {}; {})",
+                                format_duration(r.estimated_wall_seconds),
+                                format_duration(r.estimated_preparation_seconds),
+                                format_duration(r.estimated_compression_seconds), r.estimate_note)
+                  : fmt::format("{} on free cores ({})", format_duration(r.estimated_wall_seconds),
+                                r.estimate_note));
+  }
   for (const std::string& w : r.warnings)
     out += "warning: " + w + "\n";
   return out;

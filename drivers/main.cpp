@@ -78,16 +78,17 @@ int run_command(const std::string& config_path, const std::vector<std::string>& 
 }
 
 int check_command(const std::string& config_path, const std::vector<std::string>& overrides,
-                  bool force) {
+                  bool force, int jobs, int threads) {
   std::vector<std::string> all = overrides;
   if (force) all.push_back("numerics.force_time_step=true");
   if (is_sweep_file(config_path)) {
     const SweepConfig sweep = load_sweep(config_path);
-    std::fputs(format_sweep_plan(sweep).c_str(), stdout);
+    std::fputs(format_sweep_plan(sweep, jobs, threads).c_str(), stdout);
     return 0;
   }
   const ExperimentConfig config = load_experiment(config_path, all);
-  std::fputs(format_check_report(config, check_experiment(config)).c_str(), stdout);
+  std::fputs(format_check_report(config, check_experiment(config, {.threads = threads})).c_str(),
+             stdout);
   std::printf("%s: OK\n", config_path.c_str());
   return 0;
 }
@@ -186,6 +187,13 @@ int main(int argc, char** argv) {
   check->add_option("config", config_path, "Experiment or sweep YAML file")->required();
   check->add_option("--set", overrides, "Override one key")->type_name("KEY=VALUE");
   check->add_flag("--force", force, "Accept a time step above the stability limit");
+  check
+      ->add_option("--threads", threads,
+                   "Threads of the run the estimate is for (default: the file's `threads`; for a "
+                   "sweep file: the machine's cores / jobs)")
+      ->check(CLI::NonNegativeNumber);
+  check->add_option("--jobs", jobs, "Sweep file: cases run at once for the wall time (default: 1)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -202,7 +210,7 @@ int main(int argc, char** argv) {
     if (*run)
       return run_command(config_path, overrides, force, restart,
                          {out_dir, threads, quiet, stop_at_step});
-    if (*check) return check_command(config_path, overrides, force);
+    if (*check) return check_command(config_path, overrides, force, jobs, threads);
     if (*sweep) {
       SweepOptions o;
       o.sweep_path = sweep_path;

@@ -19,7 +19,9 @@
 
 #include "analysis/replica_aggregate.h"
 #include "drivers/analyze_command.h"
+#include "drivers/check_experiment.h"
 #include "drivers/interrupt.h"
+#include "drivers/progress.h"
 #include "io/config_error.h"
 #include "io/config_parser.h"
 #include "io/h5_file.h"
@@ -48,6 +50,21 @@ std::string safe_token(const std::string& text) {
 std::string last_key_component(const std::string& dotted) {
   const auto dot = dotted.rfind('.');
   return dot == std::string::npos ? dotted : dotted.substr(dot + 1);
+}
+
+// The --set arguments that make the base experiment into case c.
+std::vector<std::string> case_overrides(const SweepCase& c) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : c.values)
+    out.push_back(key + "=" + value);
+  out.push_back("seed=" + std::to_string(c.seed));
+  out.push_back("name=" + c.name);
+  return out;
+}
+
+// Threads per case so that jobs x threads fits the machine, unless given.
+int case_threads(int jobs, int threads) {
+  return threads > 0 ? threads : std::max(1, omp_get_num_procs() / jobs);
 }
 
 struct RunningCase {
@@ -115,13 +132,54 @@ std::vector<SweepCase> select_shard(const std::vector<SweepCase>& cases, std::si
   return out;
 }
 
-std::string format_sweep_plan(const SweepConfig& sweep) {
+double sweep_wall_seconds(const std::vector<double>& case_seconds, int jobs) {
+  // Each case goes to the slot that frees first.
+  std::vector<double> slot(static_cast<std::size_t>(std::max(1, jobs)), 0.0);
+  for (double t : case_seconds)
+    *std::min_element(slot.begin(), slot.end()) += t;
+  return *std::max_element(slot.begin(), slot.end());
+}
+
+std::string format_sweep_plan(const SweepConfig& sweep, int jobs_in, int threads_in,
+                              bool calibrate) {
   const ExperimentConfig base = load_experiment(sweep.base);
   const auto cases = expand_sweep(sweep, base.seed);
+  const int jobs = std::max(1, jobs_in);
+  const int threads = case_threads(jobs, threads_in);
   std::string out = fmt::format("sweep '{}' over {}: {} cases ({} replicas)\n", sweep.name,
                                 sweep.base, cases.size(), sweep.replicas);
-  for (const SweepCase& c : cases)
-    out += "  " + c.name + "\n";
+  TrialCache cache;
+  std::vector<double> seconds;
+  std::vector<std::string> warnings;
+  for (const SweepCase& c : cases) {
+    const ExperimentConfig config = load_experiment(sweep.base, case_overrides(c));
+    const CheckReport r = check_experiment(config, {calibrate, threads, &cache});
+    seconds.push_back(r.estimated_wall_seconds);
+    out += fmt::format("  {:<48} {:>9}", c.name, format_duration(r.estimated_wall_seconds));
+    if (r.estimated_preparation_seconds > 0)
+      out += fmt::format("  (preparation {}, compression {})",
+                         format_duration(r.estimated_preparation_seconds),
+                         format_duration(r.estimated_compression_seconds));
+    out += "\n";
+    for (const std::string& w : r.warnings)
+      warnings.push_back(c.name + ": " + w);
+  }
+  if (calibrate) {
+    double total = 0;
+    for (double t : seconds)
+      total += t;
+    out += fmt::format("total CPU time         {} ({} cases x {} thread{}, on free cores)\n",
+                       format_duration(total * threads), cases.size(), threads,
+                       threads == 1 ? "" : "s");
+    out += fmt::format("wall time              {} at --jobs {} --threads {}\n",
+                       format_duration(sweep_wall_seconds(seconds, jobs)), jobs, threads);
+    if (jobs * threads > omp_get_num_procs())
+      warnings.push_back(fmt::format(
+          "--jobs {} x --threads {} is more than the {} cores: the wall time will be longer", jobs,
+          threads, omp_get_num_procs()));
+  }
+  for (const std::string& w : warnings)
+    out += "warning: " + w + "\n";
   return out;
 }
 
@@ -315,8 +373,7 @@ int sweep_command(const SweepOptions& o) {
   const fs::path partial = dir / ".partial";
   fs::create_directories(partial);
   const int jobs = std::max(1, o.jobs);
-  // Threads per case so that jobs x threads fits the machine.
-  const int threads = o.threads > 0 ? o.threads : std::max(1, omp_get_num_procs() / jobs);
+  const int threads = case_threads(jobs, o.threads);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::ofstream status_log(dir / "sweep.log", std::ios::app);
   auto log_line = [&](const std::string& text) {
@@ -377,9 +434,8 @@ int sweep_command(const SweepOptions& o) {
   auto launch = [&](const SweepCase& c) {
     std::vector<std::string> args = {self,      "run",       sweep.base,
                                      "--quiet", "--threads", std::to_string(threads)};
-    for (const auto& [key, value] : c.values)
-      args.insert(args.end(), {"--set", key + "=" + value});
-    args.insert(args.end(), {"--set", "seed=" + std::to_string(c.seed), "--set", "name=" + c.name});
+    for (const std::string& set : case_overrides(c))
+      args.insert(args.end(), {"--set", set});
     // A case in flight when the sweep stopped continues from its checkpoint (the run checks
     // that the checkpoint is of this case's config); otherwise it starts into .partial.
     const fs::path checkpoint = checkpoint_of(c);

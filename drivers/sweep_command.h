@@ -58,8 +58,16 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
 std::vector<SweepCase> select_shard(const std::vector<SweepCase>& cases, std::size_t i,
                                     std::size_t n);
 
-/// What `fiberdem check SWEEP.yaml` prints: the case count and names.
-std::string format_sweep_plan(const SweepConfig& sweep);
+/// The wall time of cases of the given durations run `jobs` at a time in their order, each
+/// started when a slot frees (what `fiberdem sweep --jobs` does), s.
+double sweep_wall_seconds(const std::vector<double>& case_seconds, int jobs);
+
+/// What `fiberdem check SWEEP.yaml` prints: every case with its estimated run time
+/// (check_experiment with `threads` threads per case, calibrate = run the trials), the
+/// total CPU time and the wall time at `jobs` cases at once, then the warnings of the cases
+/// (check_warnings). threads 0 = cores / jobs, as `fiberdem sweep` chooses.
+std::string format_sweep_plan(const SweepConfig& sweep, int jobs = 1, int threads = 0,
+                              bool calibrate = true);
 
 /// The one-line error of a failed case from its log: the last line the fiberdem binary
 /// printed as `fiberdem: ...` (its error or run-failure message), else the last non-empty

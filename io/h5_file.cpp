@@ -31,8 +31,10 @@ struct AppendState {
 };
 
 struct FileState {
-  FileState(const std::string& file_path, unsigned flags)
-      : file(file_path, flags), path(file_path), writable(flags != H5F_ACC_RDONLY) {}
+  FileState(const std::string& file_path, unsigned flags, const H5::FileAccPropList& access)
+      : file(file_path, flags, H5::FileCreatPropList::DEFAULT, access),
+        path(file_path),
+        writable(flags != H5F_ACC_RDONLY) {}
   H5::H5File file;
   std::string path;
   bool writable = false;
@@ -476,16 +478,21 @@ detail::FileState& File::state() const {
 namespace {
 
 std::unique_ptr<FileState> open_file(const std::string& path, const char* operation, unsigned flags,
-                                     bool must_exist) {
+                                     bool must_exist, Sharing sharing = Sharing::locked) {
   std::error_code ec;
   if (must_exist && !std::filesystem::exists(path, ec)) fail(path, operation, "/", "no such file");
-  return guarded(path, operation, "/", [&] { return std::make_unique<FileState>(path, flags); });
+  return guarded(path, operation, "/", [&] {
+    H5::FileAccPropList access;
+    if (sharing == Sharing::readable && H5Pset_file_locking(access.getId(), false, true) < 0)
+      throw H5::PropListIException("H5Pset_file_locking", "cannot switch the file lock off");
+    return std::make_unique<FileState>(path, flags, access);
+  });
 }
 
 }  // namespace
 
-File File::create(const std::string& path) {
-  File f(open_file(path, "create", H5F_ACC_TRUNC, false));
+File File::create(const std::string& path, Sharing sharing) {
+  File f(open_file(path, "create", H5F_ACC_TRUNC, false, sharing));
   f.state_->flush();  // the empty file is consistent on disk from the start
   return f;
 }
@@ -494,8 +501,8 @@ File File::open_read(const std::string& path) {
   return File(open_file(path, "open_read", H5F_ACC_RDONLY, true));
 }
 
-File File::open_write(const std::string& path) {
-  return File(open_file(path, "open_write", H5F_ACC_RDWR, true));
+File File::open_write(const std::string& path, Sharing sharing) {
+  return File(open_file(path, "open_write", H5F_ACC_RDWR, true, sharing));
 }
 
 bool File::exists(const std::string& path) const {

@@ -33,8 +33,12 @@
 //     that window is short but not zero. Rename-on-completion (the sweep) covers it.
 //   - "On disk" means handed to the operating system (write(2)); it survives the death of
 //     the process, not a power failure (no fsync).
-// Other processes: HDF5 1.10 locks a file open for writing, so h5py cannot open a running
-// result file unless HDF5_USE_FILE_LOCKING=FALSE is set; it then sees the last flushed state.
+// Other processes: HDF5 1.10 locks a file open for writing (flock), so h5py cannot open it
+// while it is written unless HDF5_USE_FILE_LOCKING=FALSE is set. A file created or opened
+// with Sharing::readable takes no lock: any reader can open it and sees the last flushed
+// state (the invariant above), except while a flush is in progress, when a read can fail
+// or see a half-written state; a reader that retries a failed read gets a consistent one.
+// The price is that HDF5 no longer refuses a second writer of the same file.
 // Deleted or overwritten datasets leave unused space in the file (HDF5 1.10 does not
 // reclaim it when the file is closed and reopened); result files overwrite little, so this is not
 // repacked.
@@ -99,11 +103,16 @@ class AppendableDataset {
 
 // Owns an open HDF5 file; movable, not copyable. The destructor flushes pending appends and
 // closes the file; errors there are logged, not thrown (call close() to see them).
+// Whether a file open for writing holds HDF5's lock (see "Other processes" above).
+enum class Sharing { locked, readable };
+
 class File {
  public:
-  static File create(const std::string& path);      // create or truncate
-  static File open_read(const std::string& path);   // read-only
-  static File open_write(const std::string& path);  // existing file, read-write
+  static File create(const std::string& path,
+                     Sharing sharing = Sharing::locked);  // create or truncate
+  static File open_read(const std::string& path);         // read-only
+  static File open_write(const std::string& path,
+                         Sharing sharing = Sharing::locked);  // existing file, read-write
 
   File(File&&) noexcept;
   File& operator=(File&&) noexcept;

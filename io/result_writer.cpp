@@ -19,7 +19,7 @@ std::string utc_timestamp() {
 
 ResultWriter::ResultWriter(const std::string& path, const std::string& config_yaml,
                            const Provenance& p)
-    : file_(h5::File::create(path)) {
+    : file_(h5::File::create(path, h5::Sharing::readable)) {
   file_.write_attribute("/", "config", config_yaml);
   write_provenance(p);
 }
@@ -54,7 +54,7 @@ void remove_others(h5::File& f, const std::string& group, const std::vector<std:
 }  // namespace
 
 ResultWriter::ResultWriter(const std::string& path, const ResultPosition& position)
-    : file_(h5::File::open_write(path)) {
+    : file_(h5::File::open_write(path, h5::Sharing::readable)) {
   for (const std::string& object : position.objects)
     if (!file_.exists(object))
       throw h5::H5Error("HDF5 file '" + path + "': '" + object +

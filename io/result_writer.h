@@ -2,7 +2,9 @@
 // says. The file is written as the run goes:
 // config, provenance and topology at the start, time-series rows flushed at every
 // sample, the final state and the closing provenance at the end, so a run that dies
-// leaves a readable file with everything up to its last sample.
+// leaves a readable file with everything up to its last sample. The file is open without
+// HDF5's lock (h5::Sharing::readable): other processes can read it while it is written and
+// see it as of the last flush (docs/file-format.md, "Reading a running result").
 #pragma once
 
 #include <cstdint>

@@ -34,7 +34,7 @@ scene:
     - {start: [100, 0, 0], end: [100.024, 0, 0], diameter: 2.4e-3, elements: 2}
 )",
                                               "far.yaml");
-  const CheckReport r = check_experiment(c, false);
+  const CheckReport r = check_experiment(c, {.calibrate = false});
   CHECK(r.longest_fiber == Approx(0.024).epsilon(1e-12));  // the tip-to-tip length
   REQUIRE(r.warnings.size() == 1);
   CHECK_THAT(format_check_report(c, r), Contains("warning: the 100 m box"));
