@@ -72,8 +72,8 @@ double trial_cost(const std::function<void()>& step, std::size_t elements, int t
 
 constexpr std::uint64_t kTrialSteps = 400;
 
-// The prepared packing of the Figure 1 runs (three seeds each, docs/reproduction.md):
-// aspect ratio, prepared solid fraction, coordination (2 x inter-fiber contacts / elements).
+// The prepared packing of the Figure 1 runs (seed means, docs/reproduction.md): aspect
+// ratio, prepared solid fraction, coordination (2 x inter-fiber contacts / elements).
 struct PreparedPoint {
   double aspect_ratio, solid_fraction, coordination;
 };
@@ -82,10 +82,9 @@ constexpr PreparedPoint kMeasuredPrepared[] = {{2, 0.573, 5.18},  {4, 0.496, 5.3
                                                {13, 0.386, 2.20}, {25, 0.362, 1.85}};
 
 // A step of the prepared packing costs more than one of the loose trial packing by the
-// contact pass: with cost(phi) = cost(phi0) * (1 + kDensityCost * (phi / phi0 - 1)), the
-// compression phases of the Figure 1 runs (AR 2 to 25) are within 22 % of trials on their
-// packings (docs/user-guide.md, "Run-time estimates"). Their coordination, 0.9 to 2.7
-// contacts per element, does not order their costs; the solid fraction does.
+// contact pass, which grows with the solid fraction (not with the coordination: see
+// docs/user-guide.md, "Run-time estimates"): cost(phi) = cost(phi0) * (1 + kDensityCost *
+// (phi / phi0 - 1)), kDensityCost fitted to the compression phases of the Figure 1 runs.
 constexpr double kDensityCost = 2.0;
 
 // The settling's decay rate in units of the preparation damping (estimate_preparation).
@@ -155,12 +154,12 @@ PreparationEstimate estimate_preparation(const ExperimentConfig& c, double dt, d
   }
   const double tau = 0.5 * (lo + hi);
   e.close_time = tau * side / cap;
-  // Settling: when the packing jams, its rms speed (up to twice the cap in the Figure 1
-  // runs) decays exponentially to the rest criterion speed_ratio x rate x H0. The global
-  // damping gamma and the inelastic contacts take it away at about the same rate: the
-  // measured settling of the Figure 1 runs (AR 2 to 13: 0.08-0.09 s from jamming to rest)
-  // fits a rate 2 gamma (kSettleRate). Without damping the contacts' dissipation is not
-  // modelled and the closing time stands in for the settling.
+  // Settling: when the packing jams, its rms speed (of the order of the cap) decays
+  // exponentially to the rest criterion speed_ratio x rate x H0. The global damping gamma
+  // and the inelastic contacts take it away at about the same rate, so the rate is
+  // kSettleRate x gamma (fitted to the settling of the Figure 1 runs, docs/user-guide.md).
+  // Without damping the contacts' dissipation is not modelled and the closing time stands
+  // in for the settling.
   const double rest_speed =
       tx.preparation_speed_ratio * tx.compression_strain_rate * (1 - tau) * side;
   const double gamma = tx.preparation_damping > 0 ? tx.preparation_damping : c.global_damping;
