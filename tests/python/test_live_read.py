@@ -66,7 +66,7 @@ def main():
                     plain_opens += "provenance" in f
             except Exception as e:  # every read during the run must succeed
                 errors.append("{}: {}".format(type(e).__name__, e))
-            time.sleep(0.1)
+            time.sleep(0.25)
         out, err = run.communicate()
         check(run.returncode == 0, "run exit status {}: {}".format(run.returncode, err[-2000:]))
         check(not errors, "reads during the run failed: {}".format(errors[:3]))
