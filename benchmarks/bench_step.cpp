@@ -15,6 +15,7 @@
 // Options: --case LIST  --steps N  --warmup N  --repeats R  --threads LIST  --cache DIR
 //          --skin F (skin / r, default: the simulation's own)  --reorder N (steps, 0 = off)
 //          --memory 1 (per-array bytes per element of each case, after the warm-up)
+//          --prep-time S (at most S s simulated when preparing a case missing from the cache)
 // Prints one markdown row per case and thread count: medians over the repeats, then, for
 // each case, the peak RSS of a run of that case alone in a fresh process (this binary
 // re-run with --rss-case), above the process's RSS once the cache is loaded.
@@ -53,7 +54,7 @@ constexpr double kPrepDamping = 50.0;      // 1/s: 2.5x the paper configs' 20
 constexpr double kPrepTolerance = 0.05;    // wall stresses within 5 % of p (the driver: 2 %)
 constexpr double kPrepForceRatio = 0.1;    // unbalanced-force ratio (the driver: 0.05)
 constexpr int kPrepHoldChecks = 3;         // consecutive checks 100 steps apart (the driver: 10)
-constexpr double kPrepMaxTime = 2.0;       // s simulated; the packing is cached even if not at rest
+constexpr double kPrepMaxTime = 2.0;       // s simulated (--prep-time); cached even if not at rest
 constexpr double kPrepTiledMaxTime = 0.1;  // s simulated, case (b): its tiles start prepared
 
 struct CaseSpec {
@@ -259,10 +260,10 @@ Cached settle(Simulation& sim, const std::string& name, double servo_max_speed, 
 }
 
 // Generates a packing with the triaxial driver's own functions and prepares it (settle).
-Cached prepare(const CaseSpec& c) {
+Cached prepare(const CaseSpec& c, double max_time) {
   TriaxialStart start = triaxial_start(base_config(c));
   Simulation sim(start.config, std::move(start.setup));
-  return settle(sim, c.name, start.servo_max_speed, kPrepMaxTime);
+  return settle(sim, c.name, start.servo_max_speed, max_time);
 }
 
 // (b): the tiles of (a) side by side are not at rest where they meet (elements pressed on a
@@ -275,6 +276,8 @@ Cached prepare_tiled(const Cached& tiled) {
   return settle(sim, "b", tiled.impact_speed, kPrepTiledMaxTime);
 }
 
+double prep_max_time = kPrepMaxTime;  // --prep-time
+
 Cached cached_packing(const std::string& name, const std::string& dir) {
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/" + name + ".bin";
@@ -283,9 +286,10 @@ Cached cached_packing(const std::string& name, const std::string& dir) {
   if (name == "b") {
     c = prepare_tiled(tile(cached_packing("a", dir), 5, 2, 1));
   } else if (name == "a") {
-    c = prepare({"a", 25.0, 10, 550, 0.11});  // ~0.9 of the random-placement jamming fraction
+    // ~0.9 of the random-placement jamming fraction of AR 25
+    c = prepare({"a", 25.0, 10, 550, 0.11}, prep_max_time);
   } else if (name == "c") {
-    c = prepare({"c", 1.0, 1, 5000, 0.3});  // ~0.85 of the jamming fraction of spheres
+    c = prepare({"c", 1.0, 1, 5000, 0.3}, prep_max_time);  // ~0.85 of spheres' jamming fraction
   } else {
     throw std::invalid_argument("unknown case " + name);
   }
@@ -461,6 +465,8 @@ int main(int argc, char** argv) {
       memory = std::stoi(value);
     else if (key == "--rss-case")
       rss_case = value;
+    else if (key == "--prep-time")
+      prep_max_time = std::stod(value);
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
