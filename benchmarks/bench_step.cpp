@@ -377,7 +377,7 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
     return static_cast<double>(v.capacity() *
                                sizeof(typename std::decay_t<decltype(v)>::value_type));
   };
-  const double store = cap(s.position) + cap(s.orientation) + cap(s.velocity) +
+  const double store = cap(s.position) + cap(s.orientation) + cap(s.axis) + cap(s.velocity) +
                        cap(s.angular_velocity) + cap(s.force) + cap(s.torque) + cap(s.radius) +
                        cap(s.half_length) + cap(s.mass) + cap(s.inertia_axial) +
                        cap(s.inertia_transverse) + cap(s.fiber) + cap(s.id) + cap(s.fixed) +
@@ -398,12 +398,12 @@ void memory_audit(const std::string& name, const Cached& c, int warmup) {
       static_cast<double>(sim.wall_contacts().active_count()) / n);
   std::printf("| array | B/element |\n|---|---|\n");
   const std::pair<const char*, double> rows[] = {
-      {"element store (17 arrays)", store},
+      {"element store (18 arrays)", store},
       {"bond store (active, constants index, rest rotation, axial force; the parameter table)",
        bonds},
       {"neighbor list (pairs, CSR slots, axis ends, cells, scratch)", list},
       {"wall contacts (CSR offsets, list of touching ends, thread buffers)", walls},
-      {"contact pass: per slot (swap flag, result index), per element (axis, count)", pass},
+      {"contact pass: per slot (swap flag, result index), per element (count)", pass},
       {"contact pass: touching slots (force, point, normal force, slot, flags)", results},
       {"contact pass: pair history (state, touching, states saved at a rebuild)", history},
       {"contact pass: joint terms (terms, springs, forces, points, CSR, saved states)", joints},

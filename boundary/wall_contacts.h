@@ -162,8 +162,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
     out.clear();
     ContactGeometry sphere;  // a sphere's wall contact, every field rewritten when touching
     for (std::ptrdiff_t e = lo; e < hi; ++e) {
-      Capsule c{s.position[e], Vec3::UnitZ(), s.half_length[e], s.radius[e]};
-      bool have_axis = false;  // the axis (a quaternion rotation) only when some wall is near
+      const Capsule c{s.position[e], s.axis[e], s.half_length[e], s.radius[e]};
       Vec3 f = Vec3::Zero(), t = Vec3::Zero();
       // The old contacts of e, sorted by (wall, end); `old` advances with the wall loop.
       std::uint32_t old = offsets_[e];
@@ -197,10 +196,6 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
           on_wall -= r.force_on_i;
           rec.on_wall = {on_wall.x(), on_wall.y(), on_wall.z()};
           continue;
-        }
-        if (!have_axis) {
-          c.axis = body_axis(s.orientation[e]);
-          have_axis = true;
         }
         const PlaneContacts pc = segment_plane(c, walls[w].plane);
         if (pc.count == 0) continue;

@@ -22,7 +22,6 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   for (std::size_t k = 0; k < n; ++k)
     swapped_[k] = s.id[list.pairs()[k].i] > s.id[list.pairs()[k].j] ? 1 : 0;
   results_.reset(n);
-  axis_.resize(s.size());
   contacts_per_element_.assign(s.size(), 0);
 }
 
@@ -101,13 +100,11 @@ ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const Neighbor
   const auto& pairs = list.pairs();
   const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
   const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-  const Vec3 axis_a = body_axis(s.orientation[a]), axis_b = body_axis(s.orientation[b]);
-  return segment_segment(contact_capsule(s, axis_a, a), contact_capsule(s, axis_b, b));
+  return segment_segment(contact_capsule(s, s.axis[a], a), contact_capsule(s, s.axis[b], b));
 }
 
 std::size_t ContactPass::memory_bytes() const {
-  return capacity_bytes(swapped_) + results_.index_bytes() + capacity_bytes(axis_) +
-         capacity_bytes(contacts_per_element_);
+  return capacity_bytes(swapped_) + results_.index_bytes() + capacity_bytes(contacts_per_element_);
 }
 
 std::size_t ContactPass::active_count() const {

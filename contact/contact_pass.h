@@ -127,7 +127,6 @@ class ContactPass {
   JointContacts joints_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
   TouchingResults<PairResult> results_;
-  std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
 };
 
@@ -154,11 +153,6 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                           double dt) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-  const std::ptrdiff_t elements = static_cast<std::ptrdiff_t>(s.size());
-  // Each element's axis once (each element is in ~10 listed pairs).
-#pragma omp parallel for schedule(static) if (parallel_worth(elements))
-  for (std::ptrdiff_t e = 0; e < elements; ++e)
-    axis_[e] = body_axis(s.orientation[e]);
   // Geometry and law of every listed pair. The history is updated in place: slot k reads
   // and writes only its own state.
   results_.evaluate(parallel_worth(n), [&](std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
@@ -173,7 +167,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
       return false;
     }
     ContactGeometry g;  // here, not above: pairs that are apart skip its initialisation
-    if (!touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
+    if (!touching_geometry(contact_capsule(s, s.axis[a], a), contact_capsule(s, s.axis[b], b), g)) {
       history_.touching[k] = 0;
       return false;
     }
@@ -194,7 +188,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
   });
   if (s.fiber_count() != s.size()) find_active(s, list);
   gather(s, list);
-  joints_.compute(s, axis_, model, dt);
+  joints_.compute(s, s.axis, model, dt);
 }
 
 }  // namespace fiberdem

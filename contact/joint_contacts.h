@@ -81,7 +81,7 @@ class JointContacts {
   void load(std::vector<SavedStates::Record> records) { saved_.assign(std::move(records)); }
 
   /// Evaluates every term and adds the weighted forces and torques to store.force/torque.
-  /// axis[e] = body_axis of element e (computed once per step by the caller).
+  /// axis[e] = body_axis of element e (the store's axis).
   template <class Model>
   void compute(ElementStore& store, const std::vector<Vec3>& axis, const Model& model, double dt);
 

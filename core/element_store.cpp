@@ -11,6 +11,7 @@ std::size_t ElementStore::add_element(const Vec3& x, const Quat& q, double r, do
   const CapsuleMass m = capsule_mass(density, r, 2.0 * half);
   position.push_back(x);
   orientation.push_back(q.normalized());
+  axis.push_back(body_axis(orientation.back()));
   velocity.push_back(Vec3::Zero());
   angular_velocity.push_back(Vec3::Zero());
   force.push_back(Vec3::Zero());
@@ -33,6 +34,7 @@ std::size_t ElementStore::add_element(const Vec3& x, const Quat& q, double r, do
 void ElementStore::reserve(std::size_t n) {
   position.reserve(n);
   orientation.reserve(n);
+  axis.reserve(n);
   velocity.reserve(n);
   angular_velocity.reserve(n);
   force.reserve(n);
@@ -57,6 +59,12 @@ void ElementStore::end_fiber() {
   if (size() > first.back()) first.push_back(size());
 }
 
+void ElementStore::update_axes() {
+  axis.resize(orientation.size());
+  for (std::size_t i = 0; i < orientation.size(); ++i)
+    axis[i] = body_axis(orientation[i]);
+}
+
 void ElementStore::clear_forces() {
   std::fill(force.begin(), force.end(), Vec3::Zero());
   std::fill(torque.begin(), torque.end(), Vec3::Zero());
@@ -64,7 +72,7 @@ void ElementStore::clear_forces() {
 
 Vec3 spin_momentum(const ElementStore& s, std::size_t i) {
   // I_lab w = I_t w + (I_a - I_t)(a.w) a for an axisymmetric body with axis a.
-  const Vec3 a = body_axis(s.orientation[i]);
+  const Vec3& a = s.axis[i];
   const Vec3& w = s.angular_velocity[i];
   return s.inertia_transverse[i] * w +
          (s.inertia_axial[i] - s.inertia_transverse[i]) * a.dot(w) * a;

@@ -16,8 +16,13 @@ namespace fiberdem {
 
 struct ElementStore {
   // Dynamic state, lab frame, SI.
-  std::vector<Vec3> position;          ///< centre of the element, m
-  std::vector<Quat> orientation;       ///< body -> lab; the body z axis is the element axis
+  std::vector<Vec3> position;     ///< centre of the element, m
+  std::vector<Quat> orientation;  ///< body -> lab; the body z axis is the element axis
+  /// body_axis(orientation[i]), the lab-frame unit axis, bit for bit: derived, stored so that
+  /// the kernels of a step (integration, rebuild test, bonds, contacts, walls) read it
+  /// instead of rotating e_z by the quaternion each. drift() keeps it with the orientation;
+  /// whoever else writes orientation calls update_axes().
+  std::vector<Vec3> axis;
   std::vector<Vec3> velocity;          ///< m/s
   std::vector<Vec3> angular_velocity;  ///< rad/s, lab frame
   std::vector<Vec3> force;             ///< N, accumulated each step
@@ -56,6 +61,10 @@ struct ElementStore {
   bool has_external_loads() const { return !external_force.empty(); }
   /// Sizes external_force/torque to the store, zero-filled, if they are not yet.
   void enable_external_loads();
+
+  /// Sets axis from orientation for every element (after orientations were written other
+  /// than by drift(): a loaded checkpoint, a test).
+  void update_axes();
 
   /// Zeroes force and torque of every element.
   void clear_forces();

@@ -27,7 +27,7 @@ void kick(ElementStore& s, double h) {
       s.angular_velocity[i] += (h * s.torque[i]) / it;
       continue;
     }
-    const Vec3 a = body_axis(s.orientation[i]);
+    const Vec3& a = s.axis[i];
     // w += I_lab^-1 (h T): the same as L += h T, w = I_lab^-1 L, but without the round trip
     // w -> L -> w, whose rounded constants (1/I_a - 1/I_t vs I_a - I_t) bias the axial
     // component by a fixed few ulps per step (a steady 3e-15/step energy drift when T = 0).
@@ -50,16 +50,18 @@ void drift(ElementStore& s, double dt) {
       // path below with its zero spin term, without the axis and the identity rotation.
       const Quat precession = quat_from_rotation_vector((dt / it) * (it * w));
       s.orientation[i] = (precession * q).normalized();
+      s.axis[i] = body_axis(s.orientation[i]);
       s.angular_velocity[i] = precession * w;
       continue;
     }
-    const Vec3 a = body_axis(q);
+    const Vec3 a = s.axis[i];  // of q, before the update below
     const Vec3 l = momentum_from_angular_velocity(a, w, ia, it);
     // Spin about the body axis, then rigid precession of the whole body about L.
     const Quat spin = quat_from_rotation_vector(((1.0 / ia - 1.0 / it) * a.dot(l) * dt) * a);
     const Quat precession = quat_from_rotation_vector((dt / it) * l);
     const Quat q_new = (precession * spin * q).normalized();
     s.orientation[i] = q_new;
+    s.axis[i] = body_axis(q_new);
     // L is constant during the free flow and w = L/I_t + (1/I_a - 1/I_t)(a.L) a, so the new
     // w is the old one rotated by the precession (exact; recomputing it from L and the new
     // axis would add the biased round trip described in kick()).

@@ -18,7 +18,7 @@ inline double bound_radius(const ElementStore& s, std::size_t i) {
 
 // Axis end of element i (sign -1: lower end, +1: upper end).
 inline Vec3 axis_end(const ElementStore& s, std::size_t i, double sign) {
-  return s.position[i] + (sign * s.half_length[i]) * body_axis(s.orientation[i]);
+  return s.position[i] + (sign * s.half_length[i]) * s.axis[i];
 }
 
 // Whether a pair is a candidate: axis segments closer than r_i + r_j + skin. The

@@ -63,6 +63,7 @@ std::vector<std::uint32_t> fiber_morton_order(const ElementStore& s) {
 void permute_elements(ElementStore& s, const std::vector<std::uint32_t>& order) {
   permute_in_place(s.position, order);
   permute_in_place(s.orientation, order);
+  permute_in_place(s.axis, order);
   permute_in_place(s.velocity, order);
   permute_in_place(s.angular_velocity, order);
   permute_in_place(s.force, order);

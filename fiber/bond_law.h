@@ -70,6 +70,7 @@ inline BondParams make_bond_params(const BondMaterial& mat, double radius, doubl
 struct BondedPair {
   Vec3 position_i, position_j;
   Quat orientation_i, orientation_j;
+  Vec3 axis_i, axis_j;  ///< body_axis of the orientations
   Vec3 velocity_i, velocity_j;
   Vec3 angular_velocity_i, angular_velocity_j;
   double half_length_i, half_length_j;
@@ -85,7 +86,7 @@ struct BondResult {
 
 /// Evaluates the bond. rest_rotation is q0 = q_i^-1 q_j in the rest state.
 inline BondResult bond_force(const BondParams& p, const Quat& rest_rotation, const BondedPair& s) {
-  const Vec3 ai = body_axis(s.orientation_i), aj = body_axis(s.orientation_j);
+  const Vec3 &ai = s.axis_i, &aj = s.axis_j;
   const Vec3 pi = s.position_i + s.half_length_i * ai;
   const Vec3 pj = s.position_j - s.half_length_j * aj;
   const Vec3 c = 0.5 * (pi + pj);

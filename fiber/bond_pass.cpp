@@ -11,10 +11,10 @@ namespace fiberdem {
 
 BondResult bond_result(const ElementStore& s, const BondStore& b, std::size_t i) {
   const std::size_t j = i + 1;
-  const BondedPair pair{s.position[i],         s.position[j],         s.orientation[i],
-                        s.orientation[j],      s.velocity[i],         s.velocity[j],
-                        s.angular_velocity[i], s.angular_velocity[j], s.half_length[i],
-                        s.half_length[j]};
+  const BondedPair pair{s.position[i],         s.position[j],    s.orientation[i],
+                        s.orientation[j],      s.axis[i],        s.axis[j],
+                        s.velocity[i],         s.velocity[j],    s.angular_velocity[i],
+                        s.angular_velocity[j], s.half_length[i], s.half_length[j]};
   return bond_force(b.params(i), b.rest_rotation[i], pair);
 }
 

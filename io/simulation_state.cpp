@@ -122,6 +122,7 @@ ElementStore read_elements(const h5::File& f, const std::string& g) {
   s.position = vec3s(get(f, g + "/position", 3));
   const std::size_t n = s.position.size();
   s.orientation = quats(get(f, g + "/orientation", 4, n));
+  s.update_axes();  // derived, not stored
   s.velocity = vec3s(get(f, g + "/velocity", 3, n));
   s.angular_velocity = vec3s(get(f, g + "/angular_velocity", 3, n));
   s.force = vec3s(get(f, g + "/force", 3, n));

@@ -185,6 +185,7 @@ TEST_CASE("wall contacts of many elements on six walls match the reference on 1 
       s.velocity[k] = v[i];
       s.angular_velocity[k] = w[i];
     }
+    s.update_axes();
   };
   const std::vector<Wall> start_walls = box(side);
   const FiberContactModel model = wall_model();

@@ -84,6 +84,7 @@ TEST_CASE("wall contacts of spheres match the general capsule path bit for bit",
         s.velocity[k] = v[k];
         s.angular_velocity[k] = w[k];
       }
+      s.update_axes();
       s.clear_forces();
       if (reference) {
         ref.compute(s, walls, model);

@@ -154,6 +154,7 @@ TEST_CASE("torque-free sphere rotates about L at |L|/I", "[core][integrator]") {
   // rad (linear worst case); the total angle |w0| t = 7.9e2 rad contributes eps per radian.
   CHECK(error < 1e-9);
   CHECK((s.angular_velocity[0] - w0).norm() <= 1e-13 * w0.norm());
+  CHECK(s.axis[0] == body_axis(s.orientation[0]));  // the stored axis follows the sphere too
 }
 
 TEST_CASE("torque-free capsule follows the analytic symmetric top", "[core][integrator]") {
@@ -175,9 +176,11 @@ TEST_CASE("torque-free capsule follows the analytic symmetric top", "[core][inte
   double unwrapped = 0.0;  // accumulated precession angle of the axis about L_hat
   const Vec3 e1 = (a0 - a0.dot(l_hat) * l_hat).normalized(), e2 = l_hat.cross(e1);
   double previous = 0.0;
+  bool axis_stored = true;  // the store's axis is body_axis of the orientation, bit for bit
   for (int n = 1; n <= steps; ++n) {
     step(s, dt, nullptr);
     const Vec3 a = body_axis(s.orientation[0]);
+    axis_stored = axis_stored && s.axis[0] == a;
     const double phase = std::atan2(a.dot(e2), a.dot(e1));
     unwrapped += wrapped_difference(phase, previous);
     previous = phase;
@@ -188,6 +191,7 @@ TEST_CASE("torque-free capsule follows the analytic symmetric top", "[core][inte
       max_cone_drift = std::max(max_cone_drift, std::abs(a.dot(l_hat) - a0.dot(l_hat)));
     }
   }
+  CHECK(axis_stored);
   const double time = steps * dt;
   report("capsule, max relative kinetic-energy drift over 1e5 steps", max_energy_drift);
   report("capsule, max relative |L| drift over 1e5 steps", max_momentum_drift);

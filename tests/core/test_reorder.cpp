@@ -78,6 +78,7 @@ TEST_CASE("Morton order moves whole fibers and every element quantity with its i
     CHECK(s.id[k] == before.id[o]);
     CHECK(s.position[k] == before.position[o]);
     CHECK(s.orientation[k].coeffs() == before.orientation[o].coeffs());
+    CHECK(s.axis[k] == before.axis[o]);
     CHECK(s.velocity[k] == before.velocity[o]);
     CHECK(s.mass[k] == before.mass[o]);
     CHECK(s.half_length[k] == before.half_length[o]);

@@ -37,7 +37,7 @@ BondParams params(double beta = 0.0) {
 }
 
 BondedPair pair(const Body& i, const Body& j, double hi = kHalfI, double hj = kHalfJ) {
-  return {i.x, j.x, i.q, j.q, i.v, j.v, i.w, j.w, hi, hj};
+  return {i.x, j.x, i.q, j.q, body_axis(i.q), body_axis(j.q), i.v, j.v, i.w, j.w, hi, hj};
 }
 
 // The straight rest state along z: i at the origin, j at l_b e_z.
@@ -316,6 +316,7 @@ TEST_CASE("bond pass: momentum balance over a deformed fiber", "[fiber][bond_pas
       d.velocity[k] = random_vector(rng, 0.5);
       d.angular_velocity[k] = random_vector(rng, 100.0);
     }
+    d.update_axes();
     d.clear_forces();
     compute_bonds(d, b);
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
@@ -414,6 +415,7 @@ TEST_CASE("bond pass: any thread count gives the per-bond sum bit for bit", "[fi
     s.velocity[k] = random_vector(rng, 0.5);
     s.angular_velocity[k] = random_vector(rng, 100.0);
   }
+  s.update_axes();
   BondStore b = make_bonds(s, {kE, kNu, 0.3});
   // The reference: every bond evaluated on its own, each element adding the bond below
   // and then the bond above, as the pass documents.
