@@ -52,10 +52,10 @@ std::vector<double> WallContacts::normal_forces() const {
 }
 
 std::size_t WallContacts::memory_bytes() const {
-  std::size_t bytes = offsets_.capacity() * sizeof(std::uint32_t) +
-                      normal_axis_.capacity() * sizeof(int) +
-                      (contacts_.capacity() + scratch_.capacity()) * sizeof(WallContact) +
-                      buffers_.capacity() * sizeof(Buffer);
+  std::size_t bytes =
+      offsets_.capacity() * sizeof(std::uint32_t) + normal_axis_.capacity() * sizeof(int) +
+      (contacts_.capacity() + scratch_.capacity()) * sizeof(WallContact) +
+      buffers_.capacity() * sizeof(Buffer) + counts_.capacity() * sizeof(std::size_t);
   for (const Buffer& b : buffers_)
     bytes += b.contacts.capacity() * sizeof(WallContact);
   return bytes;

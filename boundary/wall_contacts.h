@@ -13,10 +13,11 @@
 //
 // Parallel over elements in contiguous chunks, one per thread in ascending order. Each
 // element reads its old contacts from its own CSR range (no search) and appends its new
-// ones to its thread's buffer; after a barrier the buffers are copied back into the list
-// in thread order, which is element order on any thread count. Each element sums its wall
-// contacts in wall order, and each wall's total force is the sum over elements in element
-// order (serial, over the new list), so the results do not depend on the thread count.
+// ones to its thread's buffer; once every old contact is read the buffers are copied back
+// into the list in thread order (ordered_append, core/parallel.h), which is element order
+// on any thread count. Each element sums its wall contacts in wall order, and each wall's
+// total force is the sum over elements in element order (serial, over the new list), so
+// the results do not depend on the thread count.
 // The list and the buffers keep their capacity from step to step: the step loop allocates
 // only when the number of wall contacts exceeds that of every earlier step.
 #pragma once
@@ -91,6 +92,7 @@ class WallContacts {
     std::vector<WallContact> contacts;
   };
   std::vector<Buffer> buffers_;
+  std::vector<std::size_t> counts_;   // contacts per thread, for ordered_append
   std::vector<WallContact> scratch_;  // permute()'s output, swapped in
 };
 
@@ -133,6 +135,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const std::size_t max_threads = static_cast<std::size_t>(omp_get_max_threads());
   if (buffers_.size() < max_threads) buffers_.resize(max_threads);
+  if (counts_.size() < max_threads) counts_.resize(max_threads);
   // Axis-aligned walls (every box wall): the height (x - p).n of a point is then exactly
   // n_k (x_k - p_k), since the other terms of the dot product are (x_j - p_j) * 0 = +-0 and
   // adding a zero changes no nonzero value (a zero height may differ in sign only, which no
@@ -152,7 +155,6 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
     const int k = normal_axis_[w];
     return k >= 0 ? plane.normal[k] * (x[k] - plane.point[k]) : (x - plane.point).dot(plane.normal);
   };
-  std::size_t total = 0;
 #pragma omp parallel if (parallel_worth(n))
   {
     // The chunks of schedule(static): contiguous, ascending with the thread number.
@@ -226,19 +228,8 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
       s.force[e] += f;
       s.torque[e] += t;
     }
-    // Every old contact has been read: the list is rebuilt in place from the buffers.
-#pragma omp barrier
-#pragma omp single
-    {
-      total = 0;
-      for (std::ptrdiff_t k = 0; k < threads; ++k)
-        total += buffers_[static_cast<std::size_t>(k)].contacts.size();
-      contacts_.resize(total);
-    }  // implicit barrier
-    std::size_t base = 0;
-    for (std::ptrdiff_t k = 0; k < me; ++k)
-      base += buffers_[static_cast<std::size_t>(k)].contacts.size();
-    std::copy(out.begin(), out.end(), contacts_.begin() + static_cast<std::ptrdiff_t>(base));
+    // The list is rebuilt in place from the buffers, once every old contact has been read.
+    const std::size_t base = ordered_append(contacts_, out, false, counts_);
     std::size_t p = 0;
     for (std::ptrdiff_t e = lo; e < hi; ++e) {
       offsets_[e] = static_cast<std::uint32_t>(base + p);
@@ -246,7 +237,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
         ++p;
     }
   }
-  offsets_[s.size()] = static_cast<std::uint32_t>(total);
+  offsets_[s.size()] = static_cast<std::uint32_t>(contacts_.size());
   // Wall totals in ascending element order (fixed: the same sums on any thread count): the
   // force of each (element, wall) once, at its first end, then stiffness and count per end.
   for (Wall& wall : walls) {

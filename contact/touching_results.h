@@ -7,10 +7,10 @@
 //
 // The loop is parallel over contiguous chunks of items, one per thread, ascending with the
 // thread number (the chunks of schedule(static)). Thread 0 appends the results of its
-// touching items to the list itself; every other thread appends to its own buffer. After a
-// barrier the buffers are laid end to end behind thread 0's part in thread order (a prefix
-// sum over the thread counts), which is ascending item order on any thread count, and each
-// thread adds its offset to the indices of its chunk. On one thread nothing is copied.
+// touching items to the list itself; every other thread appends to its own buffer. The
+// buffers are then laid end to end behind thread 0's part in thread order (ordered_append,
+// core/parallel.h), which is ascending item order on any thread count, and each thread adds
+// its offset to the indices of its chunk. On one thread nothing is copied.
 // The chunks are balanced by cost, not by count, so that the threads, which meet at the
 // barrier, finish together: a touching item counts as kTouchingCost items that are apart
 // (a touching contact runs the geometry and the law, ~3 000 instructions; an apart one
@@ -60,7 +60,7 @@ class TouchingResults {
     if (!ends_.empty()) ends_.back() = static_cast<std::ptrdiff_t>(items);
     reserve_with_headroom(index_, items);
     index_.assign(items, kNone);
-    list_.size = 0;
+    list_.used = 0;
   }
 
   /// Runs touches(k, result) for every item k: it returns whether item k touches this step
@@ -73,9 +73,9 @@ class TouchingResults {
   /// Position of item k's result in the list, or kNone when k is apart.
   std::uint32_t index(std::size_t k) const { return index_[k]; }
   /// The touching items' results, ascending item order.
-  std::span<const Result> list() const { return {list_.data.get(), list_.size}; }
-  std::span<Result> list() { return {list_.data.get(), list_.size}; }
-  const Result& operator[](std::uint32_t position) const { return list_.data[position]; }
+  std::span<const Result> list() const { return {list_.data(), list_.size()}; }
+  std::span<Result> list() { return {list_.data(), list_.size()}; }
+  const Result& operator[](std::uint32_t position) const { return list_.data()[position]; }
   /// Item capacity of the index and result capacity of the list (for the memory audit).
   std::size_t item_capacity() const { return index_.capacity(); }
   std::size_t result_capacity() const { return list_.capacity; }
@@ -92,9 +92,17 @@ class TouchingResults {
  private:
   // One cache line per header: each thread appends to its own.
   struct alignas(64) Buffer {
-    std::unique_ptr<Result[]> data;
-    std::size_t size = 0, capacity = 0;
-    // Room for at least `needed` results, keeping the first `size`: a quarter to spare and
+    std::unique_ptr<Result[]> storage;
+    std::size_t used = 0, capacity = 0;
+    Result* data() { return storage.get(); }
+    const Result* data() const { return storage.get(); }
+    std::size_t size() const { return used; }
+    /// n results, keeping the first ones (the new ones are not initialised).
+    void resize(std::size_t n) {
+      grow(n);
+      used = n;
+    }
+    // Room for at least `needed` results, keeping the first `used`: a quarter to spare and
     // at least twice the old capacity. The first steps grow a list from nothing, and
     // growing by a quarter at a time would leave several times its size of freed blocks
     // resident.
@@ -102,8 +110,8 @@ class TouchingResults {
       if (needed <= capacity) return;
       const std::size_t cap = std::max(needed + needed / 4 + 256, 2 * capacity);
       std::unique_ptr<Result[]> bigger(new Result[cap]);  // default-initialised: not touched
-      std::copy(data.get(), data.get() + size, bigger.get());
-      data = std::move(bigger);
+      std::copy(storage.get(), storage.get() + used, bigger.get());
+      storage = std::move(bigger);
       capacity = cap;
     }
   };
@@ -181,41 +189,29 @@ void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
     Buffer& out = me == 0 ? list_ : spill_[static_cast<std::size_t>(me - 1)];
     // Locals, so that the stores of the loop body (byte stores may alias anything) do not
     // force them to be reloaded.
-    Result* data = out.data.get();
+    Result* data = out.data();
     std::size_t size = 0, capacity = out.capacity;
     std::uint32_t* index = index_.data();
     for (std::ptrdiff_t k = lo; k < hi; ++k) {
       if (size == capacity) {
-        out.size = size;
+        out.used = size;
         out.grow(size + 1);
-        data = out.data.get();
+        data = out.data();
         capacity = out.capacity;
       }
       index[k] = touches(static_cast<std::size_t>(k), data[size])
                      ? static_cast<std::uint32_t>(size++)
                      : kNone;
     }
-    out.size = size;
-    counts_[static_cast<std::size_t>(me)] = size;
+    out.used = size;
     if (threads > 1) {
-#pragma omp barrier
-#pragma omp single
-      {
-        std::size_t total = 0;
-        for (std::ptrdiff_t t = 0; t < threads; ++t)
-          total += counts_[static_cast<std::size_t>(t)];
-        list_.grow(total);  // keeps thread 0's part
-        list_.size = total;
-      }  // implicit barrier
-      if (me > 0) {
-        std::size_t base = 0;
-        for (std::ptrdiff_t t = 0; t < me; ++t)
-          base += counts_[static_cast<std::size_t>(t)];
-        std::copy(out.data.get(), out.data.get() + out.size, list_.data.get() + base);
-        const std::uint32_t offset = static_cast<std::uint32_t>(base);
+      const std::uint32_t offset =
+          static_cast<std::uint32_t>(ordered_append(list_, out, true, counts_));
+      if (offset > 0)
         for (std::ptrdiff_t k = lo; k < hi; ++k)
           if (index[k] != kNone) index[k] += offset;
-      }
+    } else {
+      counts_[0] = size;
     }
   }
   if (max_threads > 1 && static_cast<std::size_t>(teams_) == max_threads) rebalance(max_threads);

@@ -136,6 +136,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
   const int threads = parallel_worth(static_cast<std::ptrdiff_t>(n)) ? omp_get_max_threads() : 1;
   thread_pairs_.resize(static_cast<std::size_t>(threads));
   thread_found_.resize(static_cast<std::size_t>(threads));
+  thread_counts_.resize(static_cast<std::size_t>(threads));
   // Each thread takes a contiguous block of elements i (static schedule), so concatenating
   // the thread buffers in thread order gives pairs sorted by i on any thread count.
 #pragma omp parallel num_threads(threads)
@@ -148,7 +149,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
     mine.clear();
     std::vector<std::uint32_t>& found =
         thread_found_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const Vec3& xi = s.position[i];
@@ -178,9 +179,8 @@ void NeighborList::build(const ElementStore& s, double skin) {
       for (std::uint32_t j : found)
         mine.push_back({static_cast<std::uint32_t>(i), j});
     }
+    ordered_append(pairs_, mine, true, thread_counts_);
   }
-  for (int t = 1; t < threads; ++t)
-    pairs_.insert(pairs_.end(), thread_pairs_[t].begin(), thread_pairs_[t].end());
 
   index_slots(n);
 }

@@ -75,7 +75,8 @@ class NeighborList {
                         (cell_of_.capacity() + cell_start_.capacity() + cell_elements_.capacity() +
                          fill_.capacity() + excl_.capacity()) *
                             sizeof(std::uint32_t) +
-                        slot_fill_.capacity() * sizeof(std::uint32_t);
+                        slot_fill_.capacity() * sizeof(std::uint32_t) +
+                        thread_counts_.capacity() * sizeof(std::size_t);
     for (const auto& v : thread_pairs_)
       bytes += v.capacity() * sizeof(ElementPair);
     for (const auto& v : thread_found_)
@@ -103,6 +104,7 @@ class NeighborList {
   std::vector<std::uint32_t> slot_fill_;
   std::vector<std::vector<ElementPair>> thread_pairs_;  // threads >= 1; thread 0 fills pairs_
   std::vector<std::vector<std::uint32_t>> thread_found_;
+  std::vector<std::size_t> thread_counts_;
 };
 
 /// For element i, the first element index after i (in its fiber) that it may contact;
