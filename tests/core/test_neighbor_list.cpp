@@ -53,6 +53,7 @@ TEST_CASE("the list is rebuilt after moves beyond half the skin and stays exact"
           (quat_from_rotation_vector(0.004 * Vec3(g(rng), g(rng), g(rng))) * s.orientation[i])
               .normalized();
     }
+    s.update_axes();
     if (list.update(s, skin)) {
       ++rebuilds;
       CHECK(same_pairs(list.pairs(), all_pairs_within(s, skin)));

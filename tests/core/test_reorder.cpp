@@ -106,6 +106,7 @@ TEST_CASE("the broad phase equals brute force after many rebuilds and reordering
           (quat_from_rotation_vector(0.005 * Vec3(g(rng), g(rng), g(rng))) * s.orientation[i])
               .normalized();
     }
+    s.update_axes();
     if (round % 5 == 4) {
       // A drifted packing has moved off the curve order; reorder it.
       const auto before = id_pairs(s, all_pairs_within(s, skin));
