@@ -220,18 +220,12 @@ void NeighborList::restore(const ElementStore& s, const NeighborListState& state
 }
 
 bool NeighborList::needs_rebuild(const ElementStore& s) const {
-  if (builds_ == 0 || stale_ || s.size() != end_a_.size()) return true;
-  // A true displacement above skin/2 shows as more than skin/2 - end_error_ against the
-  // float ends: the test errs only towards rebuilding early (by ~1e-4 of the skin).
-  const double limit = std::max(0.0, 0.5 * skin_ - end_error_), limit2 = limit * limit;
+  if (rebuild_required(s)) return true;
   bool moved = false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if ((axis_end(s, i, -1.0) - end_a_[i].cast<double>()).squaredNorm() > limit2 ||
-        (axis_end(s, i, 1.0) - end_b_[i].cast<double>()).squaredNorm() > limit2)
-      moved = true;
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    if (end_moved(s, static_cast<std::size_t>(i))) moved = true;
   return moved;
 }
 

@@ -18,6 +18,7 @@
 // per-pair results can be summed per element in a fixed order.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -45,8 +46,24 @@ class NeighborList {
   /// Rebuilds the list from the current positions.
   void build(const ElementStore& store, double skin);
   /// True when some element moved an axis end more than skin/2 since the last build,
-  /// or the store changed size.
+  /// or the store changed size: rebuild_required() or end_moved() of some element.
   bool needs_rebuild(const ElementStore& store) const;
+  /// True when the list must be rebuilt whatever the motion: never built, invalidated, or
+  /// built for a store of another size.
+  bool rebuild_required(const ElementStore& store) const {
+    return builds_ == 0 || stale_ || store.size() != end_a_.size();
+  }
+  /// Whether element i has moved an axis end more than skin/2 since the last build (for a
+  /// list without rebuild_required(); element by element, so that a loop over the elements
+  /// doing other work can ask it too).
+  bool end_moved(const ElementStore& store, std::size_t i) const {
+    // A true displacement above skin/2 shows as more than skin/2 - end_error_ against the
+    // float ends: the test errs only towards rebuilding early (by ~1e-4 of the skin).
+    const double limit = std::max(0.0, 0.5 * skin_ - end_error_), limit2 = limit * limit;
+    const Vec3 offset = store.half_length[i] * store.axis[i];
+    return (store.position[i] - offset - end_a_[i].cast<double>()).squaredNorm() > limit2 ||
+           (store.position[i] + offset - end_b_[i].cast<double>()).squaredNorm() > limit2;
+  }
   /// Makes the next update() rebuild (after the store was reordered: the saved axis ends
   /// belong to the old indices).
   void invalidate() { stale_ = true; }

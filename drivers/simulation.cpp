@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/integrator.h"
+#include "core/parallel.h"
 #include "core/reorder.h"
 #include "fiber/bond_pass.h"
 #include "fiber/fiber_builder.h"
@@ -230,19 +231,25 @@ void Simulation::reorder_fibers() {
 
 void Simulation::compute_forces() {
   Clock::time_point t = Clock::now();
+  const bool rebuild = neighbors_.needs_rebuild(elements_) || neighbors_.skin() != skin_;
+  t = lap(t, times_.broad_phase);
+  elements_.clear_forces();
+  add_body_forces(elements_, config_.gravity, global_damping_);
+  lap(t, times_.body);
+  add_interaction_forces(rebuild);
+}
+
+void Simulation::add_interaction_forces(bool rebuild) {
+  Clock::time_point t = Clock::now();
   // The list is rebuilt when some element has moved half the skin; the contact history is
   // saved by stable ids first, while the old list still describes the store (the
-  // reordering below moves the elements the old slots point at).
-  const bool rebuild = neighbors_.needs_rebuild(elements_) || neighbors_.skin() != skin_;
+  // reordering below moves the elements the old slots point at, forces included).
   if (rebuild) contacts_.save_history(elements_, neighbors_);
   t = lap(t, times_.broad_phase);
   if (rebuild && reorder_interval_ > 0 && steps_ - last_reorder_ >= reorder_interval_) {
     reorder_fibers();
     t = lap(t, times_.reorder);
   }
-  elements_.clear_forces();
-  add_body_forces(elements_, config_.gravity, global_damping_);
-  t = lap(t, times_.body);
   compute_bonds(elements_, bonds_);
   t = lap(t, times_.bonds);
   if (rebuild) {
@@ -260,11 +267,28 @@ void Simulation::compute_forces() {
 void Simulation::step() {
   const double dt = time_step_.time_step;
   Clock::time_point t = Clock::now();
-  kick(elements_, 0.5 * dt);
-  drift(elements_, dt);
+  // The first kick, the drift, the cleared forces with the body loads, and the rebuild
+  // test, element by element in one loop (one parallel region): each reads and writes
+  // element i only (core/integrator.h), and the body loads and the rebuild test see the
+  // drifted state, as they would in separate loops.
+  ElementStore& s = elements_;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  const bool listed = !neighbors_.rebuild_required(s) && neighbors_.skin() == skin_;
+  const Vec3 gravity = config_.gravity;
+  const double gamma = global_damping_;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    kick_element(s, i, 0.5 * dt);
+    drift_element(s, i, dt);
+    s.force[i].setZero();
+    s.torque[i].setZero();
+    add_body_forces_element(s, i, gravity, gamma);
+    if (listed && neighbors_.end_moved(s, static_cast<std::size_t>(i))) moved = true;
+  }
   move_walls(walls_, dt);
   lap(t, times_.integration);
-  compute_forces();
+  add_interaction_forces(!listed || moved);
   t = Clock::now();
   kick(elements_, 0.5 * dt);
   lap(t, times_.integration);

@@ -2,6 +2,8 @@
 // from an ExperimentConfig and advanced by the step loop of docs/physics.md, "Time integration":
 //   kick(dt/2) -> drift(dt), walls move -> neighbor list (rebuilt when needed)
 //   -> forces (body loads, bonds, element contacts, wall contacts) -> kick(dt/2)
+// The first kick, the drift, the body loads and the rebuild test run in one loop over the
+// elements, since each touches one element only.
 // Element indexing: the fibers of a scene in the order they are listed; element e of
 // scene fiber k is store index elements().first[k] + e.
 #pragma once
@@ -39,8 +41,10 @@ SimulationSetup scene_setup(const ExperimentConfig& config);
 /// a steady_clock read between parts, ~7 per step). For benchmarks and run provenance only:
 /// no result depends on them.
 struct PhaseTimes {
-  double integration = 0.0;    ///< kick, drift, kick and wall motion
-  double body = 0.0;           ///< clearing forces, body loads and damping
+  /// kick, drift, kick and wall motion; in step() also the clearing of forces, the body
+  /// loads and the rebuild test, which share the drift's loop
+  double integration = 0.0;
+  double body = 0.0;           ///< clearing forces, body loads and damping at set-up
   double bonds = 0.0;          ///< bond pass
   double broad_phase = 0.0;    ///< neighbor-list check, rebuilds and the history remap
   double contacts = 0.0;       ///< element-element contact pass
@@ -117,7 +121,12 @@ class Simulation {
 
  private:
   void make_contact_models();
+  /// All forces on the present state (at set-up): the body loads, then
+  /// add_interaction_forces().
   void compute_forces();
+  /// Adds the bonds', contacts' and walls' forces, after rebuilding the neighbor list (and
+  /// reordering, when due) if `rebuild`.
+  void add_interaction_forces(bool rebuild);
   using Clock = std::chrono::steady_clock;
   /// Adds the time since `since` to `slot` and returns now.
   static Clock::time_point lap(Clock::time_point since, double& slot) {
