@@ -140,7 +140,6 @@ class ContactPass {
   JointContacts joints_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
   TouchingResults<PairResult> results_;
-  std::vector<Vec3> axis_;  ///< body_axis of every element, once per step
   std::vector<std::uint32_t> contacts_per_element_;
   bool tracking_ = false;
   std::vector<double> damped_, slipped_;  ///< per slot, valid for the touching ones
@@ -169,11 +168,6 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                           double dt) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-  const std::ptrdiff_t elements = static_cast<std::ptrdiff_t>(s.size());
-  // Each element's axis once (each element is in ~10 listed pairs).
-#pragma omp parallel for schedule(static) if (parallel_worth(elements))
-  for (std::ptrdiff_t e = 0; e < elements; ++e)
-    axis_[e] = body_axis(s.orientation[e]);
   // Geometry and law of every listed pair. The history is updated in place: slot k reads
   // and writes only its own state.
   results_.evaluate(parallel_worth(n), [&](std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
@@ -188,7 +182,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
       return false;
     }
     ContactGeometry g;  // here, not above: pairs that are apart skip its initialisation
-    if (!touching_geometry(contact_capsule(s, axis_[a], a), contact_capsule(s, axis_[b], b), g)) {
+    if (!touching_geometry(contact_capsule(s, s.axis[a], a), contact_capsule(s, s.axis[b], b), g)) {
       history_.touching[k] = 0;
       return false;
     }
@@ -213,7 +207,7 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
   });
   if (s.fiber_count() != s.size()) find_active(s, list);
   gather(s, list);
-  joints_.compute(s, axis_, model, dt);
+  joints_.compute(s, s.axis, model, dt);
 }
 
 template <class Model>
@@ -222,7 +216,7 @@ double ContactPass::elastic_energy(const ElementStore& s, const NeighborList& li
   double u = 0.0;
   for (const PairResult& r : results_.list())
     u += model.elastic_energy(slot_geometry(s, list, r.slot), history_.state[r.slot]);
-  return u + joints_.elastic_energy(s, axis_, model);
+  return u + joints_.elastic_energy(s, s.axis, model);
 }
 
 }  // namespace fiberdem

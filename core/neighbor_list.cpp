@@ -18,7 +18,7 @@ inline double bound_radius(const ElementStore& s, std::size_t i) {
 
 // Axis end of element i (sign -1: lower end, +1: upper end).
 inline Vec3 axis_end(const ElementStore& s, std::size_t i, double sign) {
-  return s.position[i] + (sign * s.half_length[i]) * body_axis(s.orientation[i]);
+  return s.position[i] + (sign * s.half_length[i]) * s.axis[i];
 }
 
 // Whether a pair is a candidate: axis segments closer than r_i + r_j + skin. The
@@ -136,6 +136,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
   const int threads = parallel_worth(static_cast<std::ptrdiff_t>(n)) ? omp_get_max_threads() : 1;
   thread_pairs_.resize(static_cast<std::size_t>(threads));
   thread_found_.resize(static_cast<std::size_t>(threads));
+  thread_counts_.resize(static_cast<std::size_t>(threads));
   // Each thread takes a contiguous block of elements i (static schedule), so concatenating
   // the thread buffers in thread order gives pairs sorted by i on any thread count.
 #pragma omp parallel num_threads(threads)
@@ -148,7 +149,7 @@ void NeighborList::build(const ElementStore& s, double skin) {
     mine.clear();
     std::vector<std::uint32_t>& found =
         thread_found_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const Vec3& xi = s.position[i];
@@ -178,9 +179,8 @@ void NeighborList::build(const ElementStore& s, double skin) {
       for (std::uint32_t j : found)
         mine.push_back({static_cast<std::uint32_t>(i), j});
     }
+    ordered_append(pairs_, mine, true, thread_counts_);
   }
-  for (int t = 1; t < threads; ++t)
-    pairs_.insert(pairs_.end(), thread_pairs_[t].begin(), thread_pairs_[t].end());
 
   index_slots(n);
 }
@@ -220,18 +220,12 @@ void NeighborList::restore(const ElementStore& s, const NeighborListState& state
 }
 
 bool NeighborList::needs_rebuild(const ElementStore& s) const {
-  if (builds_ == 0 || stale_ || s.size() != end_a_.size()) return true;
-  // A true displacement above skin/2 shows as more than skin/2 - end_error_ against the
-  // float ends: the test errs only towards rebuilding early (by ~1e-4 of the skin).
-  const double limit = std::max(0.0, 0.5 * skin_ - end_error_), limit2 = limit * limit;
+  if (rebuild_required(s)) return true;
   bool moved = false;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if ((axis_end(s, i, -1.0) - end_a_[i].cast<double>()).squaredNorm() > limit2 ||
-        (axis_end(s, i, 1.0) - end_b_[i].cast<double>()).squaredNorm() > limit2)
-      moved = true;
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    if (end_moved(s, static_cast<std::size_t>(i))) moved = true;
   return moved;
 }
 

@@ -21,7 +21,7 @@ void CrossingMonitor::sample(const Simulation& sim) {
     // slot_geometry's body i is the element of lower stable id.
     const bool a_first = s.id[a] < s.id[b];
     const std::size_t i = a_first ? a : b, j = a_first ? b : a;
-    const Vec3 across = body_axis(s.orientation[i]).cross(body_axis(s.orientation[j]));
+    const Vec3 across = s.axis[i].cross(s.axis[j]);
     const std::int8_t sign = g.normal.dot(across) >= 0.0 ? 1 : -1;
     now.push_back({s.id[i], s.id[j], sign});
   }

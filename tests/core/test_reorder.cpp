@@ -78,6 +78,7 @@ TEST_CASE("Morton order moves whole fibers and every element quantity with its i
     CHECK(s.id[k] == before.id[o]);
     CHECK(s.position[k] == before.position[o]);
     CHECK(s.orientation[k].coeffs() == before.orientation[o].coeffs());
+    CHECK(s.axis[k] == before.axis[o]);
     CHECK(s.velocity[k] == before.velocity[o]);
     CHECK(s.mass[k] == before.mass[o]);
     CHECK(s.half_length[k] == before.half_length[o]);
@@ -105,6 +106,7 @@ TEST_CASE("the broad phase equals brute force after many rebuilds and reordering
           (quat_from_rotation_vector(0.005 * Vec3(g(rng), g(rng), g(rng))) * s.orientation[i])
               .normalized();
     }
+    s.update_axes();
     if (round % 5 == 4) {
       // A drifted packing has moved off the curve order; reorder it.
       const auto before = id_pairs(s, all_pairs_within(s, skin));
