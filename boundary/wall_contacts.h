@@ -47,11 +47,13 @@ struct WallContact {
   std::array<double, 3> on_wall{};  ///< force of this element on this wall (both ends), N
   double normal_force = 0.0;        ///< f_n, N
   double stiffness = 0.0;           ///< S_n, N/m
-  double damped = 0.0;              ///< energy damping took in the last pass, J
-  double slipped = 0.0;             ///< energy Coulomb slip took in the last pass, J
-  std::uint32_t element = 0;        ///< index in the store
-  std::uint16_t wall = 0;           ///< index in the wall list
-  std::uint8_t end = 0;             ///< axis end, 0 or 1
+  /// Energy damping and Coulomb slip took in the last pass, J (wall contacts are few: kept
+  /// always, so the wall pass needs no tracking switch).
+  double damped = 0.0;
+  double slipped = 0.0;
+  std::uint32_t element = 0;  ///< index in the store
+  std::uint16_t wall = 0;     ///< index in the wall list
+  std::uint8_t end = 0;       ///< axis end, 0 or 1
 };
 
 class WallContacts {
@@ -201,8 +203,8 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
               old < old_end && std::size_t{contacts_[old].wall} == w && contacts_[old].end == 0;
           const RelativeMotion motion = relative_motion(
               sphere, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
-          const auto r =
-              model.force(sphere, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
+          const auto r = model.template force<true>(
+              sphere, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
           WallContact& rec = append(out, r, e, w, 0);
           f += r.force_on_i;
           t += r.torque_on_i;
@@ -227,8 +229,8 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
           const ContactGeometry& g = pc.contact[k];
           const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
                                                         walls[w].velocity, Vec3::Zero());
-          const auto r =
-              model.force(g, motion, had ? contacts_[h].state : PairState{}, mass[k], dt);
+          const auto r = model.template force<true>(
+              g, motion, had ? contacts_[h].state : PairState{}, mass[k], dt);
           append(out, r, e, w, end);
           f += r.force_on_i;
           t += r.torque_on_i;

@@ -57,6 +57,9 @@ struct ContactModel {
   /// motion and result then stay local to the loop instead of going through memory (for
   /// spheres, whose geometry is inline too, about a tenth of a contact's instructions); the
   /// arithmetic is the same, and so are the bits.
+  /// With kEnergy the result also carries the energy the contact took in the step
+  /// (ContactResult::damped, slipped); without, they stay 0 and cost nothing.
+  template <bool kEnergy = false>
   [[gnu::always_inline]] inline ContactResult force(const ContactGeometry& g,
                                                     const RelativeMotion& motion,
                                                     const PairState& state, double mass_eff,
@@ -65,8 +68,8 @@ struct ContactModel {
     if (!g.touching) return r;
     const NormalForce elastic = normal.force(g);
     const DampedNormal normal_total = damping.force(elastic, motion.normal_velocity, mass_eff);
-    const TangentialForce friction =
-        tangential.force(g, motion, state, elastic, normal_total.total, mass_eff, dt);
+    const TangentialForce friction = tangential.template force<kEnergy>(
+        g, motion, state, elastic, normal_total.total, mass_eff, dt);
     const Vec3 on_j = normal_total.total * g.normal + friction.force;
     r.force_on_i = -on_j;
     r.torque_on_i = g.lever_i.cross(r.force_on_i);
@@ -77,9 +80,11 @@ struct ContactModel {
     r.sliding = friction.sliding;
     // The normal force beyond the elastic one, f_n - F_n (damping and the clip), does work
     // (f_n - F_n) v_n on the bodies.
-    r.damped =
-        -(normal_total.total - elastic.force) * motion.normal_velocity * dt + friction.damped;
-    r.slipped = friction.slipped;
+    if constexpr (kEnergy) {
+      r.damped =
+          -(normal_total.total - elastic.force) * motion.normal_velocity * dt + friction.damped;
+      r.slipped = friction.slipped;
+    }
     return r;
   }
 

@@ -190,7 +190,8 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     const RelativeMotion motion = relative_motion(g, s.velocity[a], s.angular_velocity[a],
                                                   s.velocity[b], s.angular_velocity[b]);
     const double mass_eff = s.mass[a] * s.mass[b] / (s.mass[a] + s.mass[b]);
-    const auto r = model.force(g, motion, state, mass_eff, dt);
+    const auto r = tracking_ ? model.template force<true>(g, motion, state, mass_eff, dt)
+                             : model.force(g, motion, state, mass_eff, dt);
     history_.state[k] = r.state;
     history_.touching[k] = 1;
     out.force_on_first = swapped_[k] ? Vec3(-r.force_on_i) : r.force_on_i;

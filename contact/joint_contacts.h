@@ -195,7 +195,9 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
     }
     const PairState state = touching_[k] ? state_[k] : PairState{};
     const RelativeMotion motion = relative_motion(g, v_a, w_a, v_b, w_b);
-    const auto r = model.force(g, motion, state, m_a * m_b / (m_a + m_b), dt);
+    const double m_eff = m_a * m_b / (m_a + m_b);
+    const auto r = tracking_ ? model.template force<true>(g, motion, state, m_eff, dt)
+                             : model.force(g, motion, state, m_eff, dt);
     state_[k] = r.state;
     touching_[k] = 1;
     out.force_i = t.weight() * r.force_on_i;

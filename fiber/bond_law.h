@@ -87,7 +87,9 @@ struct BondResult {
   double damping_power;
 };
 
-/// Evaluates the bond. rest_rotation is q0 = q_i^-1 q_j in the rest state.
+/// Evaluates the bond. rest_rotation is q0 = q_i^-1 q_j in the rest state. With kPower the
+/// result also carries damping_power; without, it stays 0 and costs nothing.
+template <bool kPower = false>
 inline BondResult bond_force(const BondParams& p, const Quat& rest_rotation, const BondedPair& s) {
   const Vec3 &ai = s.axis_i, &aj = s.axis_j;
   const Vec3 pi = s.position_i + s.half_length_i * ai;
@@ -129,9 +131,11 @@ inline BondResult bond_force(const BondParams& p, const Quat& rest_rotation, con
   r.energy = 0.5 * (p.stiffness_normal * dn * dn + p.stiffness_shear * dt.squaredNorm() +
                     p.stiffness_bend * theta_bend.squaredNorm() +
                     p.stiffness_twist * theta_twist.squaredNorm());
-  r.damping_power = p.damping_normal * vn * vn + p.damping_shear * vt.squaredNorm() +
-                    p.damping_bend * (w_rel - w_n).squaredNorm() +
-                    p.damping_twist * w_n.squaredNorm();
+  r.damping_power = 0.0;
+  if constexpr (kPower)
+    r.damping_power = p.damping_normal * vn * vn + p.damping_shear * vt.squaredNorm() +
+                      p.damping_bend * (w_rel - w_n).squaredNorm() +
+                      p.damping_twist * w_n.squaredNorm();
   return r;
 }
 

@@ -9,13 +9,22 @@
 
 namespace fiberdem {
 
-BondResult bond_result(const ElementStore& s, const BondStore& b, std::size_t i) {
+namespace {
+
+template <bool kPower>
+BondResult evaluate_bond(const ElementStore& s, const BondStore& b, std::size_t i) {
   const std::size_t j = i + 1;
   const BondedPair pair{s.position[i],         s.position[j],    s.orientation[i],
                         s.orientation[j],      s.axis[i],        s.axis[j],
                         s.velocity[i],         s.velocity[j],    s.angular_velocity[i],
                         s.angular_velocity[j], s.half_length[i], s.half_length[j]};
-  return bond_force(b.params(i), b.rest_rotation[i], pair);
+  return bond_force<kPower>(b.params(i), b.rest_rotation[i], pair);
+}
+
+}  // namespace
+
+BondResult bond_result(const ElementStore& s, const BondStore& b, std::size_t i) {
+  return evaluate_bond<false>(s, b, i);
 }
 
 void compute_bonds(ElementStore& s, BondStore& b) {
@@ -27,6 +36,7 @@ void compute_bonds(ElementStore& s, BondStore& b) {
     // the first element of a range is evaluated again (once per thread) rather than
     // stored: no per-bond force array (80 bytes a bond) and one pass over the store.
     const ItemRange r = thread_share(n, omp_get_thread_num(), omp_get_num_threads());
+    const bool power = !b.damping_power.empty();
     Vec3 below_force = Vec3::Zero(), below_torque = Vec3::Zero();  // on i, on i+1
     if (r.begin > 0 && r.begin < n && b.active[r.begin - 1]) {
       const BondResult below = bond_result(s, b, static_cast<std::size_t>(r.begin - 1));
@@ -41,9 +51,11 @@ void compute_bonds(ElementStore& s, BondStore& b) {
         t += below_torque;
       }
       if (b.active[i]) {
-        const BondResult above = bond_result(s, b, static_cast<std::size_t>(i));
+        const std::size_t k = static_cast<std::size_t>(i);
+        const BondResult above =
+            power ? evaluate_bond<true>(s, b, k) : evaluate_bond<false>(s, b, k);
         b.axial_force[i] = above.axial_force;
-        if (!b.damping_power.empty()) b.damping_power[i] = above.damping_power;
+        if (power) b.damping_power[i] = above.damping_power;
         f += above.force_on_i;
         t += above.torque_on_i;
         below_force = above.force_on_i;

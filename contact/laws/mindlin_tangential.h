@@ -64,7 +64,10 @@ struct MindlinTangential {
   MindlinTangential() = default;
   explicit MindlinTangential(const Params& p) : params(p) {}
 
-  /// normal_force: the total normal force f_n >= 0 (N) that bounds friction.
+  /// normal_force: the total normal force f_n >= 0 (N) that bounds friction. With kEnergy
+  /// the result also carries the energy it took (damped, slipped); without, those stay 0
+  /// and cost nothing.
+  template <bool kEnergy = false>
   TangentialForce force(const ContactGeometry& g, const RelativeMotion& motion,
                         const PairState& state, const NormalForce& elastic, double normal_force,
                         double mass_eff, double dt) const {
@@ -86,8 +89,9 @@ struct MindlinTangential {
       // What the relative motion put in, -F_t . v_t dt, less what the spring gained. (Not the
       // trial spring's energy less the cut one's: a trial step k_t v_t dt far above the limit
       // would count energy that no force ever delivered.)
-      out.slipped = -out.force.dot(motion.tangential_velocity) * dt -
-                    0.5 * k_t * (cut.squaredNorm() - carried.squaredNorm());
+      if constexpr (kEnergy)
+        out.slipped = -out.force.dot(motion.tangential_velocity) * dt -
+                      0.5 * k_t * (cut.squaredNorm() - carried.squaredNorm());
       return out;
     }
     out.state = PairState::with_spring(spring);
@@ -96,7 +100,8 @@ struct MindlinTangential {
     const double total = out.force.norm();
     if (total > limit) out.force *= limit / total;
     // The force on j beyond the spring's does work (F_t - F_e) . v_t on the bodies.
-    out.damped = -(out.force - elastic_force).dot(motion.tangential_velocity) * dt;
+    if constexpr (kEnergy)
+      out.damped = -(out.force - elastic_force).dot(motion.tangential_velocity) * dt;
     return out;
   }
 

@@ -46,9 +46,18 @@ inline std::string crossed_pile_yaml(const std::string& top, int layers, int per
 
 /// The loaded pile of the thread-invariance and energy tests: 5 layers of 20 fibers of 12
 /// elements, 60 mm long (1200 elements, above the size at which loops go parallel), each
-/// with its own velocity, spin, a force on its last element and a torque on its middle one.
-/// `top` as for crossed_pile_yaml.
-inline std::string loaded_pile_yaml(const std::string& top) {
+/// with its own velocity, spin, a force on its last element and a torque on its middle one,
+/// falling for 0.008 s under gravity onto a frictional floor with global, bond and contact
+/// damping and friction. `extra` adds top-level lines (e.g. an output section).
+inline std::string loaded_pile_yaml(const std::string& name, const std::string& extra = "") {
+  const std::string top = "experiment: scene\nname: " + name + R"(
+duration: 0.008
+gravity: [0, 0, -9.81]
+global_damping: 0.5
+material: {bond_damping: 0.2, restitution: 0.6}
+contact: {friction: 0.8, wall_friction: 0.4}
+numerics: {neighbor_skin: 2.0e-6}
+)" + extra;
   return crossed_pile_yaml(top, 5, 20, 12, 0.06, [](int layer, int k) {
     return PileFiber{static_cast<double>(k), 1e-4 * ((k * 7 + layer * 3) % 5 - 2),
                      fmt::format("velocity: [0.01, 0, {}], angular_velocity: [{}, 0.5, 0],\n"

@@ -32,17 +32,7 @@ namespace {
 // run drivers' reorderings (every kRunReorderInterval steps, at a rebuild) happen during the
 // run.
 std::string scene_text() {
-  const std::string top = R"(experiment: scene
-name: threads
-duration: 0.008
-gravity: [0, 0, -9.81]
-global_damping: 0.5
-material: {bond_damping: 0.2, restitution: 0.6}
-contact: {friction: 0.8, wall_friction: 0.4}
-output: {sample_time: 1.0e-3}
-numerics: {neighbor_skin: 2.0e-6}
-)";
-  return test::loaded_pile_yaml(top);
+  return test::loaded_pile_yaml("threads", "output: {sample_time: 1.0e-3}\n");
 }
 
 void compare_group(const h5::File& a, const h5::File& b, const std::string& group, int& compared) {

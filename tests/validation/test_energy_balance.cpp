@@ -192,16 +192,7 @@ TEST_CASE("bond damping takes what a vibrating fiber loses", "[validation][energ
 
 TEST_CASE("the ledger of a falling pile closes and is bit-identical on 1 to 3 threads",
           "[validation][energy][determinism]") {
-  const std::string top = R"(experiment: scene
-name: pile
-duration: 0.008
-gravity: [0, 0, -9.81]
-global_damping: 0.5
-material: {bond_damping: 0.2, restitution: 0.6}
-contact: {friction: 0.8, wall_friction: 0.4}
-numerics: {neighbor_skin: 2.0e-6}
-)";
-  const std::string text = fiberdem::test::loaded_pile_yaml(top);
+  const std::string text = fiberdem::test::loaded_pile_yaml("pile");
   const int previous = omp_get_max_threads();
   std::vector<EnergyLedger> ledgers;
   for (int threads : {1, 2, 3}) {
