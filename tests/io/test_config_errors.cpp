@@ -493,6 +493,15 @@ TEST_CASE("bad sweep files", "[io][config][errors][sweep]") {
        {},
        s,
        ""},
+      {"vary values valid alone, invalid together",
+       "base: base.yaml\nvary:\n  triaxial.final_strain: [0.2]\n  output.bond_force_strains: "
+       "[[0.25]]\n",
+       "vary",
+       "triaxial.final_strain=0.2, output.bond_force_strains=[0.25]: this combination gives an "
+       "invalid experiment: ",
+       {},
+       s,
+       ""},
       {"vary of the seed",
        "base: base.yaml\nvary: {seed: [1, 2]}\n",
        "vary.seed",

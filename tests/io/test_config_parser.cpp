@@ -314,3 +314,26 @@ TEST_CASE("sweep defaults: name from the stem, one replica; vector values as YAM
   CHECK(c.gravity == Vec3(0, 0, -9.81));
   fs::remove_all(dir);
 }
+
+TEST_CASE("sweep values valid only together are accepted: each parameter point is checked",
+          "[io][config][sweep]") {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("fiberdem_test_sweep_" + std::to_string(std::random_device{}()));
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "base.yaml")
+        << "experiment: triaxial\n"
+           "fibers: {diameter: 2.4e-3, aspect_ratio: 25, count: 10}\n"
+           "triaxial: {confining_pressure: 1.0e4, final_strain: 0.3}\n";
+    // Bond-force strains to 0.6 are invalid with the base's final strain 0.3, valid with 0.7.
+    std::ofstream(dir / "sweep.yaml") << "base: base.yaml\n"
+                                         "vary:\n"
+                                         "  triaxial.final_strain: [0.6, 0.7]\n"
+                                         "  output.bond_force_strains: [[0.3, 0.6], [0.5]]\n";
+  }
+  const SweepConfig s = load_sweep((dir / "sweep.yaml").string());
+  REQUIRE(s.vary.size() == 2);
+  CHECK(s.vary[1].second == std::vector<std::string>{"[0.3, 0.6]", "[0.5]"});
+  fs::remove_all(dir);
+}
