@@ -50,18 +50,20 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// CPU seconds per element-step of `step` run up to `steps` times or 0.3 s of CPU per
-// thread, divided by the threads: the wall time on free cores. CPU time, not wall time,
-// so that a loaded machine does not inflate the estimate (OpenMP threads waiting at a
-// barrier spin, so their CPU time still counts the barrier). The first step (the first
-// neighbor-list build, allocations) is not timed: a run spreads it over all its steps.
+// Wall seconds per element-step on `threads` free cores, from `step` run on one core up to
+// `steps` times or 0.3 s of CPU, divided by the threads (ideal scaling). One core, because
+// process CPU time measures a single thread's work on any load, while OpenMP threads that
+// wait at a barrier for a thread the scheduler has taken off its core spin for the whole
+// time slice: on a loaded machine a trial on two threads costs many times its work. The
+// caller has set one OpenMP thread (TrialThreads). The first step (the first neighbor-list
+// build, allocations) is not timed: a run spreads it over all its steps.
 double trial_cost(const std::function<void()>& step, std::size_t elements, int threads,
                   std::uint64_t steps) {
   step();
   const double c0 = process_cpu_seconds();
   std::uint64_t n = 0;
   double used = 0;
-  while (n < steps && used < 0.3 * threads) {
+  while (n < steps && used < 0.3) {
     step();
     ++n;
     used = process_cpu_seconds() - c0;
@@ -69,6 +71,19 @@ double trial_cost(const std::function<void()>& step, std::size_t elements, int t
   return used / (static_cast<double>(threads) * static_cast<double>(n) *
                  static_cast<double>(std::max<std::size_t>(1, elements)));
 }
+
+// One OpenMP thread while the check builds and times its trial simulations; the caller's
+// thread count afterwards (`run` goes on to simulate).
+class TrialThreads {
+ public:
+  TrialThreads() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~TrialThreads() { omp_set_num_threads(previous_); }
+  TrialThreads(const TrialThreads&) = delete;
+  TrialThreads& operator=(const TrialThreads&) = delete;
+
+ private:
+  int previous_;
+};
 
 constexpr std::uint64_t kTrialSteps = 400;
 
@@ -95,7 +110,8 @@ double density_factor(double fraction, double initial_fraction) {
 }
 
 // The trial cost of a triaxial config: a few hundred preparation steps on its generated
-// packing (cached by what sets the cost: the packing's geometry and the threads).
+// packing (cached by what sets the cost: the packing's geometry and the threads it is
+// divided by).
 double packing_trial_cost(const ExperimentConfig& c, const CheckReport& r, TrialCache* cache) {
   const std::string key =
       fmt::format("{}|{}|{}|{}|{}|{}", c.fibers.aspect_ratio, r.elements_per_fiber, r.fibers,
@@ -175,7 +191,7 @@ PreparationEstimate estimate_preparation(const ExperimentConfig& c, double dt, d
 CheckReport check_experiment(const ExperimentConfig& c, const CheckOptions& o) {
   CheckReport r;
   r.threads = resolve_threads(o.threads, c.threads);
-  omp_set_num_threads(r.threads);
+  const TrialThreads one_thread;
   if (c.experiment == ExperimentKind::scene) {
     Simulation sim(c);
     const ElementStore& s = sim.elements();
@@ -307,7 +323,8 @@ std::string format_check_report(const ExperimentConfig& c, const CheckReport& r)
        fmt::format("{} ({:.4g} s simulated)", r.steps, r.simulated_time));
   if (r.seconds_per_element_step > 0) {
     line("throughput",
-         fmt::format("{:.3g} element-steps/s per run on {} free core{} ({}; process CPU time)",
+         fmt::format("{:.3g} element-steps/s per run on {} free core{} ({}; process CPU time "
+                     "on one core, divided by the threads)",
                      1.0 / r.seconds_per_element_step, r.threads, r.threads == 1 ? "" : "s",
                      r.throughput_source));
     if (triaxial)
