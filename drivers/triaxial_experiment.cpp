@@ -388,9 +388,16 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
   const std::uint64_t total = steps_for(tx.final_strain / tx.compression_strain_rate, dt);
   const std::uint64_t sample_every =
       std::max<std::uint64_t>(1, steps_for(config.output.sample_strain, strain_per_step));
+  // A snapshot interval of at least the sample interval is a whole number of samples, so
+  // that every snapshot is taken at a sample's step (tools join the two by step).
+  const double snapshot_strain = config.output.snapshot_strain;
   const std::uint64_t snapshot_every =
-      config.output.snapshot_strain > 0 ? steps_for(config.output.snapshot_strain, strain_per_step)
-                                        : 0;
+      snapshot_strain <= 0 ? 0
+      : snapshot_strain >= config.output.sample_strain
+          ? sample_every * std::max<std::uint64_t>(
+                               1, static_cast<std::uint64_t>(
+                                      std::llround(snapshot_strain / config.output.sample_strain)))
+          : steps_for(snapshot_strain, strain_per_step);
   std::size_t next_bond_sample = run_state.next_bond_sample;
   int snapshots = static_cast<int>(xdmf_snapshots.size());
 
