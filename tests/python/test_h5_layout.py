@@ -8,6 +8,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import fiberdem_python  # noqa: E402
 
 fiberdem_python.ensure_modules()
@@ -41,11 +43,7 @@ PROVENANCE = ["version", "git_hash", "seed", "threads", "wall_seconds", "time_st
 
 def main():
     binary = sys.argv[1]
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
+    check = Checks()
 
     with tempfile.TemporaryDirectory() as tmp:
         cfg = os.path.join(tmp, "layout.yaml")
@@ -86,10 +84,7 @@ def main():
             # The free fiber falls under gravity: g t^2 / 2 = 4.9e-4 m after 0.01 s.
             drop = f["timeseries/positions"][0, 4:, 2] - f["final/positions"][4:, 2]
             check(np.allclose(drop, 0.5 * 9.81 * 0.01 ** 2, rtol=1e-6), "free fall of fiber 2")
-    for msg in failures:
-        print("FAILED:", msg)
-    print("{} passed, {} failed".format(1 if not failures else 0, 1 if failures else 0))
-    return 1 if failures else 0
+    return check.exit_status("h5 layout OK")
 
 
 if __name__ == "__main__":

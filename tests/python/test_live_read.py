@@ -14,6 +14,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import fiberdem_python  # noqa: E402
 
 fiberdem_python.ensure_modules()
@@ -25,11 +27,7 @@ import numpy as np  # noqa: E402
 def main():
     binary, source = sys.argv[1], sys.argv[2]
     os.environ.pop("HDF5_USE_FILE_LOCKING", None)  # the readers must not need it
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
+    check = Checks()
 
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "smoke.h5")
@@ -84,7 +82,7 @@ def main():
         except subprocess.TimeoutExpired:
             watcher.kill()
             w_out, w_err = watcher.communicate()
-            failures.append("plot_triaxial.py --watch did not stop when the run finished")
+            check(False, "plot_triaxial.py --watch did not stop when the run finished")
         lines = w_out.splitlines()
         check(watcher.returncode == 0, "--watch exit status {}: {}".format(watcher.returncode, w_err[-2000:]))
         check(len(lines) >= 2 and lines[-1].endswith("(finished)"),
@@ -103,12 +101,8 @@ def main():
         two_lines = two.stdout.splitlines()
         check(two.returncode == 0 and len(two_lines) == 2 and "finished" not in two.stdout,
               "--max-updates 2 on a running file: two figures, got {}".format(two_lines))
-    if failures:
-        print("FAILED:\n  " + "\n  ".join(failures))
-        return 1
-    print("live read OK: {} reads during the run, strain {:.4f} .. {:.4f}".format(
+    return check.exit_status("live read OK: {} reads during the run, strain {:.4f} .. {:.4f}".format(
         reads, strains[0] if strains else 0, strains[-1] if strains else 0))
-    return 0
 
 
 if __name__ == "__main__":

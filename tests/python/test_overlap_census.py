@@ -12,6 +12,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import fiberdem_python  # noqa: E402
 
 fiberdem_python.ensure_modules()
@@ -50,12 +52,7 @@ output: {sample_strain: 0.01, snapshot_strain: 0.05, thermo_interval: 100000}
 
 def main():
     binary, source = sys.argv[1], sys.argv[2]
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
-            print("FAIL:", what)
+    check = Checks()
 
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "hand.h5")
@@ -89,10 +86,8 @@ def main():
             check(r["pairs"] > 0, f"no overlapping pairs at strain {r['strain']}")
             check(abs(r["max_over_d"] - monitor[k]) <= 1e-9 * max(monitor[k], 1e-12),
                   f"strain {r['strain']:.4f}: census {r['max_over_d']:.12g} d, monitor {monitor[k]:.12g} d")
-    if failures:
-        sys.exit(f"{len(failures)} failures")
-    print("overlap census: hand-made scene and run monitor agree")
+    return check.exit_status("overlap census: hand-made scene and run monitor agree")
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

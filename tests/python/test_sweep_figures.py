@@ -11,6 +11,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import fiberdem_python  # noqa: E402
 
 fiberdem_python.ensure_modules()
@@ -36,11 +38,7 @@ vary:
 
 def main():
     binary, source = sys.argv[1], sys.argv[2]
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
+    check = Checks()
 
     with tempfile.TemporaryDirectory() as tmp:
         for name, text in (("base.yaml", BASE), ("sweep.yaml", SWEEP)):
@@ -76,10 +74,7 @@ def main():
                 path = prefix + ext
                 check(os.path.exists(path) and os.path.getsize(path) > 5000,
                       "plot_fig{} wrote {}".format(k, ext))
-    for msg in failures:
-        print("FAILED:", msg)
-    print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
-    return 1 if failures else 0
+    return check.exit_status("sweep figures OK")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(sys.argv[2], "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import fiberdem_python  # noqa: E402
 
 fiberdem_python.ensure_modules()
@@ -21,11 +23,7 @@ SERIES = ["time", "strain", "stress_axial", "stress_lateral", "solid_fraction", 
 
 def main():
     binary, source = sys.argv[1], sys.argv[2]
-    failures = []
-
-    def check(cond, what):
-        if not cond:
-            failures.append(what)
+    check = Checks()
 
     with tempfile.TemporaryDirectory() as tmp:
         proc = subprocess.run([binary, "run", os.path.join(source, "configs", "smoke.yaml"),
@@ -108,10 +106,7 @@ def main():
         plot = subprocess.run([sys.executable, os.path.join(source, "tools", "plot_result.py"), path,
                                "-o", fig], capture_output=True, text=True)
         check(plot.returncode == 0 and os.path.getsize(fig) > 10000, "figure drawn: " + plot.stderr[-500:])
-    for msg in failures:
-        print("FAILED:", msg)
-    print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
-    return 1 if failures else 0
+    return check.exit_status("triaxial smoke OK")
 
 
 if __name__ == "__main__":
