@@ -2,6 +2,7 @@
 """Compact, committable results of a sweep for docs/reproduction/<study>/.
 
 usage: tools/reproduction.py export SWEEP_DIR STUDY_DIR [--fiberdem BIN]
+       tools/reproduction.py table STUDY_DIR[:CASE_SUBSTRING] ...
 
 Writes into STUDY_DIR:
 - summary.csv and phase_diagram.csv, as `fiberdem sweep` wrote them;
@@ -12,6 +13,13 @@ Writes into STUDY_DIR:
   at every bond-force sample, the prepared state and the run's cost.
 
 The result files are read, never written: each is analysed as a temporary copy.
+
+`table` prints one Markdown row per exported case (of the study folders given, optionally
+only the cases whose name contains CASE_SUBSTRING), from their summary.csv and windows.csv:
+c by the analysis default (fit from 0.1 to the final strain) and over [0.1, 0.5] and
+[0.05, 0.3], the final (sigma_y - p)/p, the prepared solid fraction and its change, the
+prepared coordination, beta_b at the last bond-force sample, and the cost in element-steps
+(millions) with the wall time. The sensitivity table of docs/reproduction.md is made so.
 """
 import argparse
 import csv
@@ -109,6 +117,7 @@ def export(sweep_dir, study_dir, binary):
                     "preparation_time": "{:.4f}".format(prov["preparation_time"]),
                     "time_step": "{:.4g}".format(prov["time_step"]),
                     "steps": str(int(prov["steps"])),
+                    "elements": str(int(prov["elements"])),
                     "threads": str(int(prov["threads"])),
                     "wall_seconds": "{:.0f}".format(prov["wall_seconds"]),
                 })
@@ -128,6 +137,32 @@ def export(sweep_dir, study_dir, binary):
     return 0
 
 
+def table(studies):
+    print("| case | c (default fit) | c [0.1, 0.5] | c [0.05, 0.3] | (σ_y − p)/p final | φ prepared → Δφ "
+          "| Z prepared | β_b (last) | Melement-steps, wall s |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for item in studies:
+        study, _, pick = item.partition(":")
+        with open(os.path.join(study, "summary.csv")) as fh:
+            summary = {r["case"]: r for r in csv.DictReader(fh)}
+        with open(os.path.join(study, "windows.csv")) as fh:
+            windows = list(csv.DictReader(fh))
+        for w in windows:
+            if pick and pick not in w["case"]:
+                continue
+            s = summary[w["case"]]
+            beta = w["beta_b_by_strain"].split()[-1].split(":")[1] if w["beta_b_by_strain"] else "–"
+            wall = float(w["wall_seconds"])
+            cost = ("{:.0f}, {:.0f}".format(float(w["steps"]) * float(w["elements"]) / 1e6, wall)
+                    if w.get("elements") else "–, {:.0f}".format(wall))
+            print("| {} | {:.2f} {} | {:.2f} | {:.2f} | {:.2f} | {:.3f} → {:+.3f} | {:.2f} | {} | {} |".format(
+                w["case"], float(s["power_law_c"]), s["regime"][0].upper(), float(w["c_0.1_0.5"]),
+                float(w["c_0.05_0.3"]), float(w["final_normalized_stress"]),
+                float(w["prepared_solid_fraction"]), float(w["solid_fraction_change"]),
+                float(w["prepared_coordination"]), beta, cost))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -136,7 +171,11 @@ def main():
     e.add_argument("sweep_dir")
     e.add_argument("study_dir")
     e.add_argument("--fiberdem", default=default_binary(), help="the fiberdem binary")
+    t = sub.add_parser("table", help="Markdown rows of exported studies")
+    t.add_argument("studies", nargs="+", help="STUDY_DIR or STUDY_DIR:CASE_SUBSTRING")
     args = ap.parse_args()
+    if args.command == "table":
+        return table(args.studies)
     if args.command == "export":
         return export(args.sweep_dir, args.study_dir, args.fiberdem)
     return 2

@@ -1,6 +1,7 @@
 """A tiny sweep through the real binary, then every figure script on its folder: the
 tables are readable with the csv module, /analysis reads through h5py as documented, and
-each of Fig 1-4 is written as PNG and SVG.
+each of Fig 1-4 is written as PNG and SVG; then the committable export of the sweep
+(tools/reproduction.py export), its Markdown table and a curve comparison drawn from it.
 
 usage (ctest does this): test_sweep_figures.py FIBERDEM_BINARY SOURCE_DIR
 """
@@ -74,6 +75,27 @@ def main():
                 path = prefix + ext
                 check(os.path.exists(path) and os.path.getsize(path) > 5000,
                       "plot_fig{} wrote {}".format(k, ext))
+        # The committable export, its table and the curve comparison made from it.
+        study = os.path.join(tmp, "study")
+        tool = os.path.join(source, "tools", "reproduction.py")
+        exp = subprocess.run([sys.executable, tool, "export", out, study, "--fiberdem", binary],
+                             capture_output=True, text=True)
+        check(exp.returncode == 0, "reproduction.py export exit {}: {}".format(exp.returncode, exp.stderr[-1500:]))
+        table = subprocess.run([sys.executable, tool, "table", study + ":friction-1.4"],
+                               capture_output=True, text=True)
+        lines = table.stdout.splitlines()
+        check(table.returncode == 0 and len(lines) == 2 + 2 and all(line.startswith("|") for line in lines),
+              "reproduction.py table: a header, a rule and the 2 cases of friction 1.4: {}".format(
+                  table.stdout + table.stderr[-1500:]))
+        curves = sorted(os.listdir(os.path.join(study, "curves")))
+        check(len(curves) == 4, "4 exported curves, got {}".format(curves))
+        prefix = os.path.join(tmp, "compare")
+        plot = subprocess.run([sys.executable, os.path.join(source, "tools", "plot_curves.py")]
+                              + [os.path.join(study, "curves", c) + "=" + c for c in curves[:2]]
+                              + ["-o", prefix], capture_output=True, text=True)
+        check(plot.returncode == 0 and os.path.getsize(prefix + ".png") > 5000
+              and os.path.getsize(prefix + ".svg") > 5000,
+              "plot_curves exit {}: {}".format(plot.returncode, plot.stderr[-1500:]))
     return check.exit_status("sweep figures OK")
 
 
