@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "boundary/wall.h"
@@ -63,8 +64,16 @@ class WallContacts {
   void reset(std::size_t elements, std::size_t walls);
 
   /// Adds wall forces to the elements and fills each wall's force/stiffness/contacts.
+  /// `models` holds the contact model of each wall (models[w] for wall w), or one model for
+  /// every wall.
   template <class Model>
-  void compute(ElementStore& store, std::vector<Wall>& walls, const Model& model, double dt);
+  void compute(ElementStore& store, std::vector<Wall>& walls, std::span<const Model> models,
+               double dt);
+  /// The same with one model for every wall.
+  template <class Model>
+  void compute(ElementStore& store, std::vector<Wall>& walls, const Model& model, double dt) {
+    compute(store, walls, std::span<const Model>(&model, 1), dt);
+  }
 
   /// Follows a reordering of the store: the history of new element k is that of old
   /// element order[k] (core/reorder.h), so springs survive the permutation.
@@ -83,10 +92,10 @@ class WallContacts {
   /// Energy the wall contacts dissipated in the last compute(), J, in list order.
   Dissipation dissipated() const;
   /// Elastic energy stored in the wall contacts now (the store and walls as compute() left
-  /// them), J, their geometry computed again.
+  /// them), J, their geometry computed again; `models` as for compute().
   template <class Model>
   double elastic_energy(const ElementStore& store, const std::vector<Wall>& walls,
-                        const Model& model) const;
+                        std::span<const Model> models) const;
   /// Bytes held by the offsets, the list and the per-thread buffers (capacities), for the
   /// memory audit.
   std::size_t memory_bytes() const;
@@ -141,7 +150,7 @@ inline WallContact& append(std::vector<WallContact>& out, const Result& r, std::
 }
 
 template <class Model>
-void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Model& model,
+void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<const Model> models,
                            double dt) {
   const std::size_t nw = walls.size();
   if (nw == 0) return;
@@ -189,6 +198,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
         // below finds no overlap.)
         const double height = height_of(c.centre, w);
         if (!(height <= c.half_length + c.radius)) continue;
+        const Model& model = models[models.size() == 1 ? 0 : w];
         // `old` only moves forward as w grows, so it is advanced here, for the walls that are
         // near, instead of at every wall.
         while (old < old_end && std::size_t{contacts_[old].wall} < w)
@@ -272,9 +282,10 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, const Mode
 
 template <class Model>
 double WallContacts::elastic_energy(const ElementStore& s, const std::vector<Wall>& walls,
-                                    const Model& model) const {
+                                    std::span<const Model> models) const {
   double u = 0.0;
   for (const WallContact& c : contacts_) {
+    const Model& model = models[models.size() == 1 ? 0 : c.wall];
     const std::size_t e = c.element;
     const Capsule capsule{s.position[e], s.axis[e], s.half_length[e], s.radius[e]};
     const PlaneContacts pc = segment_plane(capsule, walls[c.wall].plane);

@@ -151,7 +151,10 @@ SimulationSetup scene_setup(const ExperimentConfig& c) {
 Simulation::Simulation(const ExperimentConfig& config) : Simulation(config, scene_setup(config)) {}
 
 Simulation::Simulation(const ExperimentConfig& config, SimulationSetup setup)
-    : config_(config), elements_(std::move(setup.elements)), walls_(std::move(setup.walls)) {
+    : config_(config),
+      elements_(std::move(setup.elements)),
+      walls_(std::move(setup.walls)),
+      gravity_(config.gravity) {
   const MaterialConfig& m = config_.material;
   bonds_ = make_bonds(elements_, {m.youngs_modulus, m.poisson_ratio, m.bond_damping},
                       setup.rest_straight);
@@ -172,6 +175,7 @@ Simulation::Simulation(const ExperimentConfig& config, SimulationState state)
       walls_(std::move(state.walls)),
       skin_(state.skin),
       global_damping_(state.global_damping),
+      gravity_(state.gravity),
       time_step_(std::move(state.time_step)),
       time_(state.time),
       steps_(state.steps),
@@ -200,6 +204,7 @@ SimulationState Simulation::state() const {
   s.time = time_;
   s.steps = steps_;
   s.global_damping = global_damping_;
+  s.gravity = gravity_;
   s.skin = skin_;
   s.reorder_interval = reorder_interval_;
   s.last_reorder = last_reorder_;
@@ -213,8 +218,18 @@ void Simulation::make_contact_models() {
   const MaterialConfig& m = config_.material;
   element_model_ = FiberContactModel(
       same_material(m.youngs_modulus, m.poisson_ratio, m.restitution, config_.contact.friction));
-  wall_model_ = FiberContactModel(against_rigid_wall(m.youngs_modulus, m.poisson_ratio,
-                                                     m.restitution, config_.contact.wall_friction));
+  const FiberContactModel frictional(against_rigid_wall(
+      m.youngs_modulus, m.poisson_ratio, m.restitution, config_.contact.wall_friction));
+  const FiberContactModel frictionless(
+      against_rigid_wall(m.youngs_modulus, m.poisson_ratio, m.restitution, 0.0));
+  // A platen is a wall normal to z, the compression axis (walls do not turn, so the choice
+  // made here holds for the whole run).
+  wall_models_.clear();
+  for (const Wall& w : walls_) {
+    const bool platen = w.plane.normal.x() == 0.0 && w.plane.normal.y() == 0.0;
+    const bool rough = config_.contact.wall_friction_walls == WallFrictionWalls::all || platen;
+    wall_models_.push_back(rough ? frictional : frictionless);
+  }
 }
 
 void Simulation::reorder_fibers() {
@@ -239,7 +254,7 @@ void Simulation::compute_forces() {
   const bool rebuild = neighbors_.needs_rebuild(elements_) || neighbors_.skin() != skin_;
   t = lap(t, times_.broad_phase);
   elements_.clear_forces();
-  add_body_forces(elements_, config_.gravity, global_damping_);
+  add_body_forces(elements_, gravity_, global_damping_);
   lap(t, times_.body);
   add_interaction_forces(rebuild);
 }
@@ -265,7 +280,8 @@ void Simulation::add_interaction_forces(bool rebuild) {
   t = lap(t, times_.broad_phase);
   contacts_.compute(elements_, neighbors_, element_model_, time_step_.time_step);
   t = lap(t, times_.contacts);
-  wall_contacts_.compute(elements_, walls_, wall_model_, time_step_.time_step);
+  wall_contacts_.compute(elements_, walls_, std::span<const FiberContactModel>(wall_models_),
+                         time_step_.time_step);
   lap(t, times_.walls);
 }
 
@@ -279,7 +295,7 @@ void Simulation::step() {
   ElementStore& s = elements_;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const bool listed = !neighbors_.rebuild_required(s) && neighbors_.skin() == skin_;
-  const Vec3 gravity = config_.gravity;
+  const Vec3 gravity = gravity_;
   const double gamma = global_damping_;
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (parallel_worth(n))
@@ -366,7 +382,8 @@ EnergyBalance Simulation::energy_balance() const {
   b.kinetic = kinetic_energy();
   b.bond_elastic = bond_energy();
   b.contact_elastic = contacts_.elastic_energy(elements_, neighbors_, element_model_) +
-                      wall_contacts_.elastic_energy(elements_, walls_, wall_model_);
+                      wall_contacts_.elastic_energy(
+                          elements_, walls_, std::span<const FiberContactModel>(wall_models_));
   b.gravity_potential = gravity_energy();
   return b;
 }
@@ -374,7 +391,7 @@ EnergyBalance Simulation::energy_balance() const {
 double Simulation::gravity_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < elements_.size(); ++i)
-    e -= elements_.mass[i] * config_.gravity.dot(elements_.position[i]);
+    e -= elements_.mass[i] * gravity_.dot(elements_.position[i]);
   return e;
 }
 

@@ -97,6 +97,10 @@ class Simulation {
   /// Global viscous damping now in force, 1/s (changes take effect at the next step).
   double global_damping() const { return global_damping_; }
   void set_global_damping(double gamma) { global_damping_ = gamma; }
+  /// Gravitational acceleration now in force, m/s^2: the config's at first (changes take
+  /// effect at the next step; a triaxial deposition turns it on for its phase only).
+  const Vec3& gravity() const { return gravity_; }
+  void set_gravity(const Vec3& g) { gravity_ = g; }
 
   /// Reorders whole fibers along a Morton curve of their centroids (core/reorder.h) every
   /// `steps` steps, at the first neighbor-list rebuild due after that many (0 = never,
@@ -116,7 +120,7 @@ class Simulation {
   /// Elastic energy of the bonds in the present configuration (that of the last force
   /// evaluation: the positions do not move after it within a step), J.
   double bond_energy() const;
-  /// Potential energy of gravity, -sum m g.x, J.
+  /// Potential energy of the gravity now in force, -sum m g.x, J.
   double gravity_energy() const;
 
   /// Energy bookkeeping (docs/physics.md, "Energy balance"; output.energy_balance turns it
@@ -158,9 +162,12 @@ class Simulation {
   NeighborList neighbors_;
   ContactPass contacts_;
   WallContacts wall_contacts_;
-  FiberContactModel element_model_, wall_model_;
+  FiberContactModel element_model_;
+  /// The contact model of each wall (contact.wall_friction_walls says which are frictional).
+  std::vector<FiberContactModel> wall_models_;
   double skin_ = 0.0;
   double global_damping_ = 0.0;
+  Vec3 gravity_ = Vec3::Zero();
   TimeStepChoice time_step_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;

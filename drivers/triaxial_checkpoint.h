@@ -10,6 +10,7 @@
 
 #include "boundary/triaxial_box.h"
 #include "drivers/crossing_monitor.h"
+#include "drivers/triaxial_deposition.h"
 #include "drivers/triaxial_experiment.h"
 #include "io/h5_file.h"
 #include "io/xdmf_writer.h"
@@ -23,6 +24,8 @@ struct TriaxialProgress {
   double fiber_volume = 0.0;     ///< m^3
   double element_mass = 0.0;     ///< kg
   // The phase.
+  bool depositing = false;     ///< in the deposition (triaxial.preparation: deposition)
+  DepositionCheck deposition;  ///< the last deposition check (its counters)
   bool compressing = false;
   PreparationCheck check;               ///< the last preparation check (its counters)
   double h0 = 0.0;                      ///< m, height at the end of preparation

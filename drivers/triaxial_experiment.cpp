@@ -17,10 +17,12 @@
 #include "drivers/measurements.h"
 #include "drivers/packing_generator.h"
 #include "drivers/progress.h"
+#include "drivers/rest_loop.h"
 #include "drivers/run_error.h"
 #include "drivers/run_record.h"
 #include "drivers/simulation.h"
 #include "drivers/triaxial_checkpoint.h"
+#include "drivers/triaxial_deposition.h"
 #include "fiberdem_version.h"
 #include "io/checkpoint.h"
 #include "io/config_error.h"
@@ -72,8 +74,14 @@ TriaxialStart triaxial_start(const ExperimentConfig& config) {
   start.servo_max_speed =
       tx.servo_max_speed ? *tx.servo_max_speed : default_servo_max_speed(start.box_side);
   start.config = config;
+  // The fastest impacts: the servo walls closing at their cap, and with a deposition the
+  // fibers landing after a free fall across the box.
   if (!start.config.numerics.impact_speed)
-    start.config.numerics.impact_speed = start.servo_max_speed;
+    start.config.numerics.impact_speed =
+        tx.preparation == Preparation::deposition
+            ? std::max(start.servo_max_speed,
+                       std::sqrt(2.0 * deposition_gravity(config).norm() * start.box_side))
+            : start.servo_max_speed;
   start.setup.elements = std::move(packing.elements);
   start.setup.walls = make_box_walls(Vec3::Zero(), Vec3::Constant(start.box_side));
   return start;
@@ -99,35 +107,25 @@ PreparationCheck prepare_triaxial(Simulation& sim, TriaxialBox& box, const Servo
                                   const PreparationCheck& from,
                                   const std::function<void(const PreparationCheck&)>& after_step) {
   sim.set_global_damping(criteria.damping);
-  const double dt = sim.time_step();
   // Both sums run in the stable-id order, so a preparation continued from a checkpoint
   // (after reorderings) gets the same bits as the one that started it.
   const double fiber_volume = solid_volume(sim.elements());
   const double mass = total_mass(sim.elements());
-  PreparationCheck check = from;
-  for (bool first = true;; first = false) {
-    if (!first && after_step) after_step(check);
-    box.update_velocities(servo, dt);
-    sim.step();
-    const std::uint64_t k = sim.steps_done();
-    if (k % criteria.check_every != 0) continue;
-    check.step = k;
+  auto holds = [&](PreparationCheck& check) {
     check.stress_error = servo_stress_error(box, servo.pressure, true);
     check.unbalanced_force = unbalanced_force_ratio(sim);
     check.speed_ratio =
         std::sqrt(2.0 * sim.kinetic_energy() / mass) / (criteria.strain_rate * box.size().z());
     check.solid_fraction = fiber_volume / box.volume();
     if (check.held == 0) check.streak_fraction = check.solid_fraction;
-    const bool ok = check.stress_error < criteria.stress_tolerance &&
-                    check.unbalanced_force < criteria.force_ratio &&
-                    check.speed_ratio < criteria.speed_ratio &&
-                    std::abs(check.solid_fraction - check.streak_fraction) <
-                        criteria.fraction_drift * check.streak_fraction;
-    check.held = ok ? check.held + 1 : 0;
-    check.at_rest = check.held >= criteria.hold_checks;
-    if (on_check) on_check(check);
-    if (check.at_rest || k >= criteria.max_steps) return check;
-  }
+    return check.stress_error < criteria.stress_tolerance &&
+           check.unbalanced_force < criteria.force_ratio &&
+           check.speed_ratio < criteria.speed_ratio &&
+           std::abs(check.solid_fraction - check.streak_fraction) <
+               criteria.fraction_drift * check.streak_fraction;
+  };
+  return step_until_at_rest<PreparationCheck>(sim, box, servo, criteria, holds, on_check, from,
+                                              after_step);
 }
 
 namespace {
@@ -168,8 +166,13 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     TriaxialStart start = triaxial_start(config_in);
     run_state.box_side = start.box_side;
     run_state.servo_max_speed = start.servo_max_speed;
+    run_state.depositing = tx.preparation == Preparation::deposition;
     config = start.config;
-    simulation = std::make_unique<Simulation>(config, std::move(start.setup));
+    // The deposition's gravity acts from the set-up's force pass on (it feeds the first half
+    // kick); the simulation is built with it and set back to the config's after the deposition.
+    ExperimentConfig built = config;
+    if (run_state.depositing) built.gravity = deposition_gravity(config);
+    simulation = std::make_unique<Simulation>(built, std::move(start.setup));
     run_state.fiber_volume = solid_volume(simulation->elements());
     run_state.element_mass = simulation->elements().mass[0];
   }
@@ -254,6 +257,13 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     finish("failed: " + why);
     throw RunError(why);
   };
+  auto stop_if_not_finite = [&](const std::string& when) {
+    if (!state_is_finite(sim.elements()))
+      fail(
+          fmt::format("the state became non-finite {}: lower numerics.time_step_safety and "
+                      "numerics.bond_time_step_safety",
+                      when));
+  };
   auto thermo = [&](const char* phase, double strain) {
     const Vec3 size = box.size();
     spdlog::info(
@@ -311,20 +321,75 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     }
   };
 
-  // 3. Preparation: five servo walls at p, bottom fixed, until at rest.
+  // 3. Preparation: with a deposition first the fall under gravity in the fixed box, then
+  // five servo walls at p, bottom fixed, until at rest.
   double h0 = run_state.h0, prep_time = run_state.prep_time;
   if (!run_state.compressing) {
     Progress progress(options.quiet);
     const PreparationCriteria criteria = preparation_criteria(tx, dt);
     const std::uint64_t max_prep_steps = criteria.max_steps;
     const std::uint64_t check_every = criteria.check_every;
+    if (run_state.depositing) {
+      const double area = box.area(BoxWall::bottom);
+      auto on_check = [&](const DepositionCheck& c) {
+        const std::uint64_t k = c.step;
+        stop_if_not_finite(fmt::format("during the deposition at t = {:.6g} s", sim.time()));
+        if (k % (10 * check_every) == 0) {
+          out.append_scalar("/deposition/time", sim.time());
+          out.append_scalar("/deposition/bed_height", c.bed_height);
+          out.append_scalar("/deposition/bed_solid_fraction", fiber_volume / (area * c.bed_height));
+          out.append_scalar("/deposition/kinetic_energy", sim.kinetic_energy());
+          out.append_scalar("/deposition/unbalanced_force", c.unbalanced_force);
+          out.flush();
+        }
+        if (k % static_cast<std::uint64_t>(config.output.thermo_interval) == 0)
+          thermo("depositing", 0.0);
+        progress.update(
+            std::min(1.0, static_cast<double>(k) / max_prep_steps), k,
+            fmt::format("depositing  bed phi {:.3f}  ufr {:.2e}  speed {:.2e}",
+                        fiber_volume / (area * c.bed_height), c.unbalanced_force, c.speed_ratio),
+            true);
+      };
+      auto after_step = [&](const DepositionCheck& c) {
+        if (!checkpoint_due()) return;
+        run_state.deposition = c;
+        checkpoint();
+      };
+      if (!resume || sim.steps_done() == 0) {
+        const Vec3 g = deposition_gravity(config);
+        spdlog::info(
+            "deposition: the fibers fall under gravity [{}, {}, {}] m/s^2 in the fixed box", g.x(),
+            g.y(), g.z());
+      }
+      const DepositionCheck last =
+          deposit_triaxial(sim, box, criteria, on_check, run_state.deposition, after_step);
+      if (!last.at_rest)
+        fail(fmt::format(
+            "the deposition did not come to rest within triaxial.preparation_max_time = {} s: "
+            "{} contacts on the bottom wall, unbalanced-force ratio {:.3g} (need {:.3g}), rms "
+            "speed {:.3g} of the compression speed (need {:.3g}), bed height {:.4g} m; raise "
+            "preparation_max_time or set triaxial.preparation_damping",
+            tx.preparation_max_time, last.bottom_contacts, last.unbalanced_force,
+            tx.preparation_force_ratio, last.speed_ratio, tx.preparation_speed_ratio,
+            last.bed_height));
+      close_box_on_bed(sim, box);
+      // Confinement and compression under the config's gravity (off unless set).
+      sim.set_gravity(config.gravity);
+      const double deposited_fraction = fiber_volume / box.volume();
+      out.write_attribute("/provenance", "deposition_time", sim.time());
+      out.write_attribute("/provenance", "deposition_height", box.size().z());
+      out.write_attribute("/provenance", "deposition_solid_fraction", deposited_fraction);
+      thermo("deposited", 0.0);
+      spdlog::info(
+          "deposited in {:.4g} s simulated: bed {:.4g} m high, solid fraction {:.4f} under the "
+          "top wall",
+          sim.time(), box.size().z(), deposited_fraction);
+      run_state.deposition = last;
+      run_state.depositing = false;
+    }
     auto on_check = [&](const PreparationCheck& c) {
       const std::uint64_t k = c.step;
-      if (!state_is_finite(sim.elements()))
-        fail(
-            fmt::format("the state became non-finite during preparation at t = {:.6g} s: lower "
-                        "numerics.time_step_safety and numerics.bond_time_step_safety",
-                        sim.time()));
+      stop_if_not_finite(fmt::format("during preparation at t = {:.6g} s", sim.time()));
       if (k % (10 * check_every) == 0) {
         out.append_scalar("/preparation/time", sim.time());
         out.append_scalar("/preparation/stress_axial", box.stress(BoxWall::top));
@@ -479,11 +544,7 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     sim.step();
     const double strain = strain_now();
     if (k % sample_every == 0 || k == total) {
-      if (!state_is_finite(sim.elements()))
-        fail(
-            fmt::format("the state became non-finite at strain {:.4g}: lower "
-                        "numerics.time_step_safety and numerics.bond_time_step_safety",
-                        strain));
+      stop_if_not_finite(fmt::format("at strain {:.4g}", strain));
       sample(strain);
       compression_progress.update(
           static_cast<double>(k) / total, k,

@@ -25,9 +25,14 @@ struct MaterialConfig {
   bool operator==(const MaterialConfig&) const = default;
 };
 
+/// The walls wall_friction acts on: every wall, or only the platens (walls whose normal is
+/// along z, the compression axis: the triaxial box's bottom and top), the others frictionless.
+enum class WallFrictionWalls { all, platens };
+
 struct ContactConfig {
   double friction = 0.5;       ///< fiber-fiber Coulomb coefficient, >= 0
   double wall_friction = 0.0;  ///< fiber-wall Coulomb coefficient, >= 0
+  WallFrictionWalls wall_friction_walls = WallFrictionWalls::all;
   bool operator==(const ContactConfig&) const = default;
 };
 
@@ -39,6 +44,10 @@ struct FibersConfig {                ///< a generated packing (triaxial)
   std::optional<double> total_mass;  ///< kg
   bool operator==(const FibersConfig&) const = default;
 };
+
+/// How the packing is prepared: servo walls closing on the dilute start (servo), or the
+/// fibers settling under gravity in the fixed box first, then the servo (deposition).
+enum class Preparation { servo, deposition };
 
 struct TriaxialConfig {
   double confining_pressure = 0.0;       ///< Pa, required, > 0
@@ -55,6 +64,7 @@ struct TriaxialConfig {
   double preparation_fraction_drift = 1e-3;  ///< relative solid-fraction change held, (0, 1)
   double preparation_max_time = 2.0;         ///< s of simulated time before giving up, > 0
   double preparation_damping = 0.0;          ///< global damping during preparation only, 1/s
+  Preparation preparation = Preparation::servo;
   bool operator==(const TriaxialConfig&) const = default;
 };
 

@@ -50,6 +50,10 @@ ContactConfig parse_contact(const YamlReader& m, ExperimentKind kind) {
   if (!open_section(m, "contact", kind)) return c;
   m.read("friction", c.friction, Interval::at_least(0.0));
   m.read("wall_friction", c.wall_friction, Interval::at_least(0.0));
+  if (m.has("wall_friction_walls"))
+    c.wall_friction_walls = m.child("wall_friction_walls").choice({"all", "platens"}) == "all"
+                                ? WallFrictionWalls::all
+                                : WallFrictionWalls::platens;
   return c;
 }
 
@@ -105,6 +109,10 @@ TriaxialConfig parse_triaxial(const YamlReader& t) {
   t.read("preparation_fraction_drift", c.preparation_fraction_drift, Interval::open(0.0, 1.0));
   t.read("preparation_max_time", c.preparation_max_time, Interval::above(0.0));
   t.read("preparation_damping", c.preparation_damping, Interval::at_least(0.0));
+  if (t.has("preparation"))
+    c.preparation = t.child("preparation").choice({"servo", "deposition"}) == "servo"
+                        ? Preparation::servo
+                        : Preparation::deposition;
   return c;
 }
 
@@ -201,6 +209,13 @@ ExperimentConfig build_experiment(const YAML::Node& tree, const std::string& fil
     c.scene = parse_scene_section(root.child("scene"));
   }
   root.read("gravity", c.gravity);
+  // The deposition lets the fibers fall onto the bottom wall: a gravity given for it must
+  // point there (zero gravity means the default 9.81 m/s^2 along -z).
+  if (kind == ExperimentKind::triaxial && c.triaxial.preparation == Preparation::deposition &&
+      c.gravity != Vec3::Zero() && !(c.gravity.z() < 0.0))
+    root.child("gravity").fail(
+        "must point down (negative z component, toward the bottom wall) with "
+        "triaxial.preparation: deposition, or be left out (then 9.81 m/s^2 along -z)");
   c.numerics = parse_numerics(root.child("numerics"), kind);
   c.output = parse_output(root.child("output"), kind, c.triaxial.final_strain);
   return c;

@@ -348,6 +348,7 @@ void write_simulation_state(h5::File& f, const std::string& g, const SimulationS
   f.write_attribute(g, "time", s.time);
   f.write_attribute(g, "steps", s.steps);
   f.write_attribute(g, "global_damping", s.global_damping);
+  put(f, g + "/gravity", rows3(std::vector<Vec3>{s.gravity}), 3);
   f.write_attribute(g, "skin", s.skin);
   f.write_attribute(g, "reorder_interval", s.reorder_interval);
   f.write_attribute(g, "last_reorder", s.last_reorder);
@@ -377,6 +378,7 @@ SimulationState read_simulation_state(const h5::File& f, const std::string& g) {
   };
   s.steps = count("steps");
   s.global_damping = f.read_double_attribute(g, "global_damping");
+  s.gravity = vec3s(get(f, g + "/gravity", 3, 1))[0];
   s.skin = f.read_double_attribute(g, "skin");
   s.reorder_interval = count("reorder_interval");
   s.last_reorder = count("last_reorder");

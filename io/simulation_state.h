@@ -37,6 +37,7 @@ struct SimulationState {
   double time = 0.0;
   std::uint64_t steps = 0;
   double global_damping = 0.0;  ///< 1/s
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2, the gravity in force (Simulation::set_gravity)
   double skin = 0.0;            ///< m
   std::uint64_t reorder_interval = 0, last_reorder = 0, reorders = 0;
   bool track_energy = false;  ///< the energy ledger is kept (Simulation::track_energy)

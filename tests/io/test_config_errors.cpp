@@ -184,11 +184,29 @@ TEST_CASE("material and contact values are range-checked", "[io][config][errors]
        "contact.wall_friction", "must be >= 0"},
       {"contact typo", triaxial("contact: {frcition: 1}\n"), "contact.frcition",
        "did you mean 'friction'?"},
+      {"wall friction on unknown walls", triaxial("contact: {wall_friction_walls: lateral}\n"),
+       "contact.wall_friction_walls", "must be one of: all, platens"},
+      {"wall friction walls misspelt", triaxial("contact: {wall_friction_walls: platen}\n"),
+       "contact.wall_friction_walls", "did you mean 'platens'?"},
+      {"wall friction walls as a number",
+       scene(fiber(kFiber), "contact: {wall_friction_walls: 1}\n"), "contact.wall_friction_walls",
+       "must be one of: all, platens"},
   });
 }
 
 TEST_CASE("fibers and triaxial sections of a triaxial experiment", "[io][config][errors]") {
   check_rows({
+      {"unknown preparation",
+       triaxial("", kFibers, "{confining_pressure: 1.0e4, preparation: pour}"),
+       "triaxial.preparation", "must be one of: servo, deposition"},
+      {"deposition under upward gravity",
+       triaxial("gravity: [0, 0, 9.81]\n", kFibers,
+                "{confining_pressure: 1.0e4, preparation: deposition}"),
+       "gravity", "must point down (negative z component"},
+      {"deposition under sideways gravity",
+       triaxial("gravity: [9.81, 0, 0]\n", kFibers,
+                "{confining_pressure: 1.0e4, preparation: deposition}"),
+       "gravity", "with triaxial.preparation: deposition"},
       {"fibers missing", "experiment: triaxial\ntriaxial: {confining_pressure: 1}\n", "fibers",
        "required key missing"},
       {"diameter missing", triaxial("", "{aspect_ratio: 25, count: 10}"), "fibers.diameter",

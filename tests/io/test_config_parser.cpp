@@ -97,6 +97,8 @@ TEST_CASE("omitted keys take the documented defaults", "[io][config]") {
   CHECK(c.material.bond_damping == 0.1);
   CHECK(c.contact.friction == 0.5);
   CHECK(c.contact.wall_friction == 0.0);
+  CHECK(c.contact.wall_friction_walls == WallFrictionWalls::all);
+  CHECK(c.triaxial.preparation == Preparation::servo);
   CHECK(c.fibers.elements_per_fiber == 0);  // auto
   CHECK(c.triaxial.initial_solid_fraction == 0.05);
   CHECK(c.triaxial.compression_strain_rate == 0.5);
@@ -313,4 +315,17 @@ TEST_CASE("sweep defaults: name from the stem, one replica; vector values as YAM
   const ExperimentConfig c = load_experiment(s.base, {s.vary[0].first + "=" + s.vary[0].second[0]});
   CHECK(c.gravity == Vec3(0, 0, -9.81));
   fs::remove_all(dir);
+}
+
+TEST_CASE("wall friction on the platens and a deposition are read", "[io][config]") {
+  const ExperimentConfig c =
+      parse_experiment(kMinimalTriaxial, "minimal.yaml",
+                       {"contact.wall_friction_walls=platens", "triaxial.preparation=deposition",
+                        "gravity=[0, 0, -3.7]"});
+  CHECK(c.contact.wall_friction_walls == WallFrictionWalls::platens);
+  CHECK(c.triaxial.preparation == Preparation::deposition);
+  CHECK(c.gravity == Vec3(0, 0, -3.7));
+  // Without gravity the deposition takes its default pull (drivers/triaxial_deposition.h).
+  CHECK(parse_experiment(kMinimalTriaxial, "minimal.yaml", {"triaxial.preparation=deposition"})
+            .gravity == Vec3::Zero());
 }

@@ -197,13 +197,14 @@ inline std::string cantilever_fiber(const DiscreteCantilever& c, const Vec3& tip
 
 /// Contact keys of a contact validation scene (tests/validation/test_contact_*.cpp).
 struct ContactSceneSettings {
-  double duration = 1.0;        ///< s
-  Vec3 gravity = Vec3::Zero();  ///< m/s^2
-  double global_damping = 0.0;  ///< 1/s
-  double restitution = 0.5;     ///< material.restitution
-  double friction = 0.0;        ///< contact.friction (fiber-fiber)
-  double wall_friction = 0.0;   ///< contact.wall_friction
-  double impact_speed = 0.0;    ///< numerics.impact_speed, m/s; 0 = auto
+  double duration = 1.0;                    ///< s
+  Vec3 gravity = Vec3::Zero();              ///< m/s^2
+  double global_damping = 0.0;              ///< 1/s
+  double restitution = 0.5;                 ///< material.restitution
+  double friction = 0.0;                    ///< contact.friction (fiber-fiber)
+  double wall_friction = 0.0;               ///< contact.wall_friction
+  std::string wall_friction_walls = "all";  ///< contact.wall_friction_walls
+  double impact_speed = 0.0;                ///< numerics.impact_speed, m/s; 0 = auto
 };
 
 /// The top of a contact scene file, up to and including "scene:\n"; the caller appends
@@ -216,6 +217,7 @@ inline std::string contact_scene_header(const SceneMaterial& m, const ContactSce
       "\n  poisson_ratio: " + yaml(m.poisson_ratio) + "\n  restitution: " + yaml(c.restitution) +
       "\n  bond_damping: " + yaml(m.bond_damping) + "\ncontact:\n  friction: " + yaml(c.friction) +
       "\n  wall_friction: " + yaml(c.wall_friction) +
+      "\n  wall_friction_walls: " + c.wall_friction_walls +
       "\nnumerics:\n  time_step: auto\n  time_step_safety: " + yaml(m.time_step_safety) +
       "\n  bond_time_step_safety: " + yaml(m.time_step_safety) + "\n";
   if (c.impact_speed > 0.0) s += "  impact_speed: " + yaml(c.impact_speed) + "\n";
