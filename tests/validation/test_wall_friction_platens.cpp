@@ -60,9 +60,11 @@ TEST_CASE(
     "[validation][contact][wall]") {
   SingleThread one_thread;
   const double decelerated = kSpeed - kMu * kG * kDuration;  // = kSpeed / 2
-  // Tolerance of the frictional slide: the landing (the normal force rings about m g for a
-  // few contact durations, ~1e-5 s, while the tangential spring builds up to mu f_n) is
-  // under 1e-3 of the 8.5 ms slide; 1 % of the speed lost.
+  // Tolerance of the frictional slide: while it slides the friction is mu f_n at every
+  // instant, so the speed lost is mu (g T + v_n(T)) whatever the normal force does. The
+  // landing from zero overlap rings at ~1.5 kHz, damped by the restitution 0.5 to ~e^-16 of
+  // its ~1e-3 m/s by T; the tangential spring reaches mu f_n in ~1 us of the 8.5 ms. 1 % of
+  // the speed lost bounds both with a wide margin.
   const double tolerance = 0.01 * (kSpeed - decelerated);
   SECTION("platens") {
     const double on_floor = slide(Surface::floor, "platens");
