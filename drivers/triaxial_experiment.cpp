@@ -94,6 +94,7 @@ PreparationCriteria preparation_criteria(const TriaxialConfig& tx, double dt) {
   c.force_ratio = tx.preparation_force_ratio;
   c.speed_ratio = tx.preparation_speed_ratio;
   c.fraction_drift = tx.preparation_fraction_drift;
+  c.min_coordination = tx.preparation_min_coordination;
   c.strain_rate = tx.compression_strain_rate;
   c.check_every = 100;
   c.hold_checks = 10;  // criteria must hold over 10 consecutive checks (1000 steps)
@@ -111,18 +112,21 @@ PreparationCheck prepare_triaxial(Simulation& sim, TriaxialBox& box, const Servo
   // (after reorderings) gets the same bits as the one that started it.
   const double fiber_volume = solid_volume(sim.elements());
   const double mass = total_mass(sim.elements());
+  const double fibers = static_cast<double>(std::max<std::size_t>(1, sim.elements().fiber_count()));
   auto holds = [&](PreparationCheck& check) {
     check.stress_error = servo_stress_error(box, servo.pressure, true);
     check.unbalanced_force = unbalanced_force_ratio(sim);
     check.speed_ratio =
         std::sqrt(2.0 * sim.kinetic_energy() / mass) / (criteria.strain_rate * box.size().z());
     check.solid_fraction = fiber_volume / box.volume();
+    check.coordination = 2.0 * static_cast<double>(interfiber_contacts(sim)) / fibers;
     if (check.held == 0) check.streak_fraction = check.solid_fraction;
     return check.stress_error < criteria.stress_tolerance &&
            check.unbalanced_force < criteria.force_ratio &&
            check.speed_ratio < criteria.speed_ratio &&
            std::abs(check.solid_fraction - check.streak_fraction) <
-               criteria.fraction_drift * check.streak_fraction;
+               criteria.fraction_drift * check.streak_fraction &&
+           check.coordination >= criteria.min_coordination;
   };
   return step_until_at_rest<PreparationCheck>(sim, box, servo, criteria, holds, on_check, from,
                                               after_step);
@@ -422,11 +426,13 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
           "preparation did not come to rest within triaxial.preparation_max_time = {} "
           "s: wall stresses within {:.2g}% of p (need {:.2g}%), unbalanced-force ratio "
           "{:.3g} (need {:.3g}), rms speed {:.3g} of the compression speed (need {:.3g}), "
-          "solid fraction {:.4g}; raise preparation_max_time or set "
+          "solid fraction {:.4g}, {:.3g} contacts per fiber (need {:.3g}: fewer means the "
+          "walls, not a fiber network, hold the fibers); raise preparation_max_time or set "
           "triaxial.preparation_damping",
           tx.preparation_max_time, 100 * last.stress_error, 100 * tx.preparation_tolerance,
           last.unbalanced_force, tx.preparation_force_ratio, last.speed_ratio,
-          tx.preparation_speed_ratio, last.solid_fraction));
+          tx.preparation_speed_ratio, last.solid_fraction, last.coordination,
+          tx.preparation_min_coordination));
     progress.finish(sim.steps_done(), "prepared");
     thermo("prepared", 0.0);
     h0 = box.size().z();

@@ -66,7 +66,8 @@ struct PreparationCriteria {
   double force_ratio = 0.05;
   double speed_ratio = 0.05;
   double fraction_drift = 1e-3;
-  double strain_rate = 0.0;  ///< compression strain rate, 1/s: sets the reference speed
+  double min_coordination = 2.0;  ///< inter-fiber contacts per fiber, 2 C / N_fibers
+  double strain_rate = 0.0;       ///< compression strain rate, 1/s: sets the reference speed
   std::uint64_t check_every = 100;
   int hold_checks = 10;
   std::uint64_t max_steps = 0;
@@ -84,6 +85,7 @@ struct PreparationCheck {
   double speed_ratio = 0.0;       ///< sqrt(2 KE / M) / (compression_strain_rate x height)
   double solid_fraction = 0.0;    ///< fiber volume / box volume
   double streak_fraction = 0.0;   ///< solid fraction at the first check of the streak
+  double coordination = 0.0;      ///< inter-fiber contacts per fiber, 2 C / N_fibers
   int held = 0;                   ///< consecutive checks at rest, this one included
   bool at_rest = false;           ///< held >= hold_checks
 };

@@ -55,15 +55,16 @@ struct TriaxialConfig {
   double compression_strain_rate = 0.5;  ///< 1/s, > 0
   double final_strain = 0.3;             ///< (0, 1)
   // Servo and preparation (added keys; see docs/configuration.md).
-  double servo_gain = 0.5;                   ///< alpha in G = alpha/(K_c dt + C_c), (0, 1]
-  double servo_integral_steps = 50.0;        ///< n_I of the servo's integral term, >= 0 (0 = off)
-  std::optional<double> servo_max_speed;     ///< m/s; empty = auto
-  double preparation_tolerance = 0.02;       ///< wall stresses within this fraction of p, (0, 1)
-  double preparation_force_ratio = 0.05;     ///< unbalanced-force ratio below this, (0, 1)
-  double preparation_speed_ratio = 0.05;     ///< rms speed / (compression rate x height), (0, 1)
-  double preparation_fraction_drift = 1e-3;  ///< relative solid-fraction change held, (0, 1)
-  double preparation_max_time = 2.0;         ///< s of simulated time before giving up, > 0
-  double preparation_damping = 0.0;          ///< global damping during preparation only, 1/s
+  double servo_gain = 0.5;                    ///< alpha in G = alpha/(K_c dt + C_c), (0, 1]
+  double servo_integral_steps = 50.0;         ///< n_I of the servo's integral term, >= 0 (0 = off)
+  std::optional<double> servo_max_speed;      ///< m/s; empty = auto
+  double preparation_tolerance = 0.02;        ///< wall stresses within this fraction of p, (0, 1)
+  double preparation_force_ratio = 0.05;      ///< unbalanced-force ratio below this, (0, 1)
+  double preparation_speed_ratio = 0.05;      ///< rms speed / (compression rate x height), (0, 1)
+  double preparation_fraction_drift = 1e-3;   ///< relative solid-fraction change held, (0, 1)
+  double preparation_min_coordination = 2.0;  ///< inter-fiber contacts per fiber (2C/N_f), >= 0
+  double preparation_max_time = 2.0;          ///< s of simulated time before giving up, > 0
+  double preparation_damping = 0.0;           ///< global damping during preparation only, 1/s
   Preparation preparation = Preparation::servo;
   bool operator==(const TriaxialConfig&) const = default;
 };

@@ -107,6 +107,7 @@ TriaxialConfig parse_triaxial(const YamlReader& t) {
   t.read("preparation_force_ratio", c.preparation_force_ratio, Interval::open(0.0, 1.0));
   t.read("preparation_speed_ratio", c.preparation_speed_ratio, Interval::open(0.0, 1.0));
   t.read("preparation_fraction_drift", c.preparation_fraction_drift, Interval::open(0.0, 1.0));
+  t.read("preparation_min_coordination", c.preparation_min_coordination, Interval::at_least(0.0));
   t.read("preparation_max_time", c.preparation_max_time, Interval::above(0.0));
   t.read("preparation_damping", c.preparation_damping, Interval::at_least(0.0));
   if (t.has("preparation"))

@@ -52,6 +52,7 @@ const std::map<std::string_view, std::vector<Key>>& table() {
         {"preparation_force_ratio", both},
         {"preparation_speed_ratio", both},
         {"preparation_fraction_drift", both},
+        {"preparation_min_coordination", both},
         {"preparation_max_time", both},
         {"preparation_damping", both},
         {"preparation", both}}},

@@ -62,3 +62,49 @@ TEST_CASE("preparation: a gas pressed by frictional walls is not at rest",
   CHECK(sim.steps_done() >= criteria.max_steps);
   CHECK(sim.steps_done() < criteria.max_steps + criteria.check_every);
 }
+
+// With friction 1.4 on every wall, 100 fibers of AR 10 started at solid fraction 0.1 come to a
+// true rest that is not a packing: fibers wedged between the walls carry p, and the stress,
+// force, speed and solid-fraction criteria all hold at t ~ 0.3 s with φ ~ 0.14 and ~0.1
+// contacts per fiber. The coordination criterion must reject it. 0.4 s of preparation.
+TEST_CASE("preparation: fibers wedged between frictional walls are not a packing",
+          "[drivers][triaxial][preparation]") {
+  const ExperimentConfig config =
+      load_experiment(FIBERDEM_SOURCE_DIR "/configs/paper_fig1_ar10.yaml",
+                      {"contact.wall_friction=1.4", "threads=1", "fibers.total_mass=0.013239",
+                       "triaxial.initial_solid_fraction=0.1"});
+  TriaxialStart start = triaxial_start(config);
+  Simulation sim(start.config, std::move(start.setup));
+  REQUIRE(sim.elements().fiber_count() == 100);
+  TriaxialBox box(sim.walls());
+  const ServoParams servo = servo_params(start.config, config.triaxial.confining_pressure,
+                                         start.servo_max_speed, sim.elements().mass[0]);
+  PreparationCriteria criteria = preparation_criteria(config.triaxial, sim.time_step());
+  criteria.max_steps = steps_for(0.4, sim.time_step());
+  REQUIRE(criteria.min_coordination == 2.0);
+
+  // The streak of the criteria without the coordination, and the state it accepted.
+  int other_streak = 0;
+  double fooled_fraction = 0.0, fooled_coordination = -1.0;
+  const PreparationCheck last =
+      prepare_triaxial(sim, box, servo, criteria, [&](const PreparationCheck& c) {
+        const bool others = c.stress_error < criteria.stress_tolerance &&
+                            c.unbalanced_force < criteria.force_ratio &&
+                            c.speed_ratio < criteria.speed_ratio &&
+                            std::abs(c.solid_fraction - c.streak_fraction) <
+                                criteria.fraction_drift * c.streak_fraction;
+        other_streak = others ? other_streak + 1 : 0;
+        if (other_streak == criteria.hold_checks && fooled_coordination < 0.0) {
+          fooled_fraction = c.solid_fraction;
+          fooled_coordination = c.coordination;
+        }
+        CHECK(c.coordination ==
+              Approx(2.0 * static_cast<double>(interfiber_contacts(sim)) / 100.0).epsilon(1e-12));
+      });
+
+  // The scenario reproduces: the other criteria accepted a wedged, dilute state.
+  REQUIRE(fooled_coordination >= 0.0);
+  CHECK(fooled_fraction < 0.2);
+  CHECK(fooled_coordination < 0.5);
+  CHECK_FALSE(last.at_rest);
+}
