@@ -69,147 +69,60 @@ AxisPoints closest_on_axes(const Capsule& a, const Capsule& b, const Vec3& axis_
 
 using detail::normal_of_meeting_axes;
 
-// Squared distance from X = x0 + lambda m to the axis segment of one capsule, as scalar
-// quadratics in lambda. The foot of X on the axis line is at t(lambda) = start + along
-// lambda (from the centre); while it is inside [-h, h] the distance is to the line,
-// |p0 + lambda (m - along axis)|^2 with p0 the part of x0 - centre across the axis; past
-// an end it is the distance to that end point, |x0 - end + lambda m|^2. Each is set up
-// once per chord from vectors (no cancellation: every coefficient is a dot product of the
-// vectors a per-point evaluation would form), so the depth at a point costs two
-// multiply-adds and a square root instead of a projection and a norm.
-struct AxisDistance {
-  double start = 0.0, along = 0.0, half_length = 0.0;
-  // Coefficients c0 + c1 lambda + c2 lambda^2 of the squared distance: to the line, to the
-  // end at -h, to the end at +h.
-  double line[3] = {0.0, 0.0, 0.0}, low[3] = {0.0, 0.0, 1.0}, high[3] = {0.0, 0.0, 1.0};
-
-  AxisDistance() = default;
-  AxisDistance(const Capsule& c, const Vec3& x0, const Vec3& m) {
-    const Vec3 d0 = x0 - c.centre;
-    start = d0.dot(c.axis);
-    along = m.dot(c.axis);
-    half_length = c.half_length;
-    const Vec3 across = d0 - start * c.axis;
-    line[0] = across.squaredNorm();
-    line[1] = 2.0 * across.dot(m);
-    line[2] = (1.0 - along) * (1.0 + along);
-    const Vec3 from_low = d0 + c.half_length * c.axis, from_high = d0 - c.half_length * c.axis;
-    low[0] = from_low.squaredNorm();
-    low[1] = 2.0 * from_low.dot(m);
-    high[0] = from_high.squaredNorm();
-    high[1] = 2.0 * from_high.dot(m);
-  }
-
-  const double* piece(double lambda) const {
-    const double t = start + along * lambda;
-    return t < -half_length ? low : (t > half_length ? high : line);
-  }
-  static double value(const double* q, double lambda) {
-    return std::max(0.0, q[0] + lambda * (q[1] + lambda * q[2]));
-  }
-  // The distance and its derivative in lambda (0 where the distance is 0).
-  double distance(double lambda, double& slope) const {
-    const double* q = piece(lambda);
-    const double d = std::sqrt(value(q, lambda));
-    slope = d > 0.0 ? 0.5 * (q[1] + 2.0 * lambda * q[2]) / d : 0.0;
-    return d;
-  }
-};
-
-// Depth sum g(X) = (r_a - dist(X, axis a)) + (r_b - dist(X, axis b)) along the chord
-// X = x0 + lambda m, and its derivative in lambda. g is concave (a distance to a convex
-// set is convex), g(0) >= delta > 0, so {g > 0} is one interval around lambda = 0.
-struct ChordFunction {
-  double radius_sum;
-  AxisDistance da, db;
-
-  ChordFunction(const Capsule& a, const Capsule& b, const Vec3& x0, const Vec3& m)
-      : radius_sum(a.radius + b.radius), da(a, x0, m), db(b, x0, m) {}
-
-  void evaluate(double lambda, double& g, double& slope) const {
-    double slope_a, slope_b;
-    const double d_a = da.distance(lambda, slope_a), d_b = db.distance(lambda, slope_b);
-    g = radius_sum - d_a - d_b;
-    slope = -slope_a - slope_b;
-  }
-
-  // Integral of g over [-backward, forward] and its first moment, by 4-point
-  // Gauss-Legendre on each piece between the points where a foot on an axis reaches a
-  // segment end (g is analytic inside a piece: sums of square roots of quadratics whose
-  // curvature scale, ~r, is much longer than the chord across the axes).
-  void integrate(double backward, double forward, double& integral, double& moment) const {
-    std::array<double, 6> cuts{};
-    int count = 0;
-    cuts[count++] = -backward;
-    for (const AxisDistance* c : {&da, &db}) {
-      if (std::abs(c->along) < 1e-12) continue;  // the chord crosses this axis: one foot only
-      for (const double end : {-c->half_length, c->half_length}) {
-        const double cut = (end - c->start) / c->along;
-        if (cut > -backward && cut < forward) cuts[count++] = cut;
-      }
+// lambda > 0 where a depth function g along one direction of the chord reaches 0, by Newton's
+// method kept inside a bracket [inside_bound, outside] (g(inside_bound) > 0 > g(outside)).
+// g is concave with g(0) = delta > 0 (a distance to a convex set is convex). Started outside
+// the interval (g < 0), Newton on a concave function approaches the root monotonically from
+// outside; started inside, its first step lands outside; bisection covers the flat parts
+// (parallel overlap). It stops when a step is below tolerance, or when a Newton step from
+// outside is so small that the next one would be: the error after a step of size s from
+// lambda is at most max|g''| / (2 |g'(lambda)|) s^2, with |g''| <= 1/rho_a + 1/rho_b <=
+// 2/rho_min (each distance along the chord is at least rho = r - delta/2 from its axis, whose
+// curvature it bounds) and |g'(lambda)| >= delta/lambda outside the root (g concave, g(0) =
+// delta), so at most lambda s^2 / (rho_min delta): below tolerance / 10 when lambda s^2 <=
+// quadratic_stop = tolerance rho_min delta / 10. This saves the evaluation that only
+// confirms convergence. evaluate(lambda, g, slope): g and its derivative along the direction.
+template <class Depth>
+double chord_end(const Depth& evaluate, double inside_bound, double guess, double outside,
+                 double tolerance, double quadratic_stop) {
+  double outside_bound = outside;
+  double lambda = std::min(guess, outside);
+  for (int iteration = 0; iteration < 80; ++iteration) {
+    double g, slope;
+    evaluate(lambda, g, slope);
+    if (g == 0.0) break;
+    if (g > 0.0) {
+      inside_bound = lambda;
+    } else {
+      outside_bound = lambda;
     }
-    cuts[count++] = forward;
-    for (int i = 1; i < count; ++i) {  // insertion sort of at most 6 values
-      for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j)
-        std::swap(cuts[j], cuts[j - 1]);
-    }
-    integral = 0.0;
-    moment = 0.0;
-    for (int piece = 0; piece + 1 < count; ++piece) {
-      const double mid = 0.5 * (cuts[piece] + cuts[piece + 1]);
-      const double half = 0.5 * (cuts[piece + 1] - cuts[piece]);
-      if (!(half > 0.0)) continue;
-      // The quadratics of this piece, from its middle (every node is inside the piece).
-      const double* qa = da.piece(mid);
-      const double* qb = db.piece(mid);
-      for (int k = 0; k < 2; ++k) {
-        for (const double side : {-1.0, 1.0}) {
-          const double lambda = mid + side * half * kGaussNodes[k];
-          const double g = std::max(0.0, radius_sum - std::sqrt(AxisDistance::value(qa, lambda)) -
-                                             std::sqrt(AxisDistance::value(qb, lambda)));
-          integral += half * kGaussWeights[k] * g;
-          moment += half * kGaussWeights[k] * g * lambda;
-        }
-      }
+    double next = slope < 0.0 ? lambda - g / slope : -1.0;
+    const bool newton = next >= inside_bound && next <= outside_bound;
+    if (!newton) next = 0.5 * (inside_bound + outside_bound);
+    const double step = std::abs(next - lambda);
+    const bool converging = newton && g < 0.0 && step * step * lambda <= quadratic_stop;
+    lambda = next;
+    if (step <= tolerance || outside_bound - inside_bound <= tolerance || converging) break;
+  }
+  return lambda;
+}
+
+// Integral of max(0, depth) over [lo, hi] and its first moment, by 4-point Gauss-Legendre,
+// added to integral and moment (depth analytic on the piece).
+template <class Depth>
+void gauss_piece(const Depth& depth, double lo, double hi, double& integral, double& moment) {
+  const double mid = 0.5 * (lo + hi);
+  const double half = 0.5 * (hi - lo);
+  if (!(half > 0.0)) return;
+  for (int k = 0; k < 2; ++k) {
+    for (const double side : {-1.0, 1.0}) {
+      const double lambda = mid + side * half * kGaussNodes[k];
+      const double g = std::max(0.0, depth(lambda));
+      integral += half * kGaussWeights[k] * g;
+      moment += half * kGaussWeights[k] * g * lambda;
     }
   }
-
-  // lambda > 0 with g(direction * lambda) = 0, by Newton's method kept inside a bracket.
-  // Started outside the interval (g < 0), Newton on a concave function approaches the
-  // root monotonically from outside; bisection covers the flat parts (parallel overlap).
-  // It stops when a step is below tolerance, or when a Newton step from outside is so
-  // small that the next one would be: the error after a step of size s from lambda is at
-  // most max|g''| / (2 |g'(lambda)|) s^2, with |g''| <= 1/rho_a + 1/rho_b <= 2/rho_min (each
-  // distance along the chord is at least rho = r - delta/2 from its axis, whose curvature it
-  // bounds) and |g'(lambda)| >= delta/lambda outside the root (g concave, g(0) = delta), so at
-  // most lambda s^2 / (rho_min delta): below tolerance / 10 when
-  // lambda s^2 <= quadratic_stop = tolerance rho_min delta / 10. This saves the evaluation
-  // that only confirms convergence.
-  double root(double direction, double guess, double outside, double tolerance,
-              double quadratic_stop) const {
-    double inside_bound = 0.0, outside_bound = outside;
-    double lambda = std::min(guess, outside);
-    for (int iteration = 0; iteration < 80; ++iteration) {
-      double g, slope;
-      evaluate(direction * lambda, g, slope);
-      slope *= direction;
-      if (g == 0.0) break;
-      if (g > 0.0) {
-        inside_bound = lambda;
-      } else {
-        outside_bound = lambda;
-      }
-      double next = slope < 0.0 ? lambda - g / slope : -1.0;
-      const bool newton = next >= inside_bound && next <= outside_bound;
-      if (!newton) next = 0.5 * (inside_bound + outside_bound);
-      const double step = std::abs(next - lambda);
-      const bool converging = newton && g < 0.0 && step * step * lambda <= quadratic_stop;
-      lambda = next;
-      if (step <= tolerance || outside_bound - inside_bound <= tolerance || converging) break;
-    }
-    return lambda;
-  }
-};
+}
 
 struct Chord {
   double backward = 0.0, forward = 0.0;  // the chord is [-backward, forward] along m
@@ -217,80 +130,162 @@ struct Chord {
   double centre = 0.0;                   // its depth-weighted centre, m from x0
 };
 
-// The common case, done in closed form: two cylinder sides crossing, the chord inside
-// both cylinders, or a sphere (an end sphere of a fiber: the joint sphere of
-// contact/joint_contacts.h, a single-element sphere) against a cylinder side, or a capsule
-// touching with its end sphere only (P or Q at an end E of its axis, e.g. the element across
-// a joint, and the foot of the whole chord on that axis clamped at E: the depth in it is
-// r - |X - E|, a sphere's). Then x0 is on the common perpendicular (or on the line from the
-// end point), the depth along the chord is even, g(lambda) = r_a + r_b - sqrt(rho_a^2 +
-// sigma_a lambda^2) - sqrt(rho_b^2 + ...) (rho = distance of x0 from each axis, sigma = sin^2
-// of the angle between m and the axis, 1 for a sphere), and the general search would find the
-// same chord (its depth function is this one wherever the feet on both axes stay inside the
-// segments, or clamped at the touching end). z_a, z_b: axial coordinates of x0 on each axis.
-// Returns false when the chord would leave a cylinder (or an end sphere's foot would leave
-// its end): the general path takes over.
-bool crossing_chord(const Capsule& a, double u, double z_a, const Capsule& b, double w, double z_b,
-                    double overlap, const Vec3& m, double guess, Chord& chord) {
-  const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
-  // A sphere's distance grows as sqrt(rho^2 + lambda^2) along any chord normal to n
-  // (sigma = 1), and it has no foot that could leave a segment (along = 0). So does an end
-  // sphere's while the foot stays at its end.
-  const double along_a = a.half_length > 0.0 ? m.dot(a.axis) : 0.0;
-  const double along_b = b.half_length > 0.0 ? m.dot(b.axis) : 0.0;
-  const bool cap_a = a.half_length > 0.0 && std::abs(u) == a.half_length;
-  const bool cap_b = b.half_length > 0.0 && std::abs(w) == b.half_length;
-  const double sigma_a = cap_a ? 1.0 : (1.0 - along_a) * (1.0 + along_a);
-  const double sigma_b = cap_b ? 1.0 : (1.0 - along_b) * (1.0 + along_b);
-  if (!(rho_a > 0.0 && rho_b > 0.0 && sigma_a + sigma_b > 1e-12)) return false;
-  // Whether the chord [-lambda, lambda] keeps the closed form. A side: the foot (at u, moving
-  // by at most lambda |along|) stays inside the segment. An end: the foot of x0 + lambda m,
-  // z + lambda along, stays beyond the end (it is linear in lambda, so checking both chord
-  // ends suffices).
-  const auto fits = [&](double lambda) {
-    const double reach_a = lambda * std::abs(along_a), reach_b = lambda * std::abs(along_b);
-    const bool a_fits =
-        cap_a ? (u > 0.0 ? z_a - reach_a >= a.half_length : z_a + reach_a <= -a.half_length)
-              : std::abs(u) + reach_a <= a.half_length;
-    const bool b_fits =
-        cap_b ? (w > 0.0 ? z_b - reach_b >= b.half_length : z_b + reach_b <= -b.half_length)
-              : std::abs(w) + reach_b <= b.half_length;
-    return a_fits && b_fits;
-  };
-  // An end sphere whose foot would leave its end at the Hertz estimate of the chord (the
-  // partner lies along the element near its end: the chord crosses the end's plane) is
-  // left to the general path before the iteration (the estimate is the root to leading
-  // order in delta/r, so few chords that would fit are lost; which path a chord takes
-  // changes its result by the 4-point rule's error only).
-  if ((cap_a || cap_b) && !fits(guess)) return false;
-  const double radius_sum = a.radius + b.radius;
-  // Newton in x = lambda^2 on G(x) = R - sqrt(rho_a^2 + sigma_a x) - sqrt(rho_b^2 + sigma_b x),
-  // convex and decreasing: from any start the iterates approach the root monotonically
-  // after the first step. The Hertz estimate is the root to leading order in delta/r.
-  double x = guess * guess;
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    const double da = std::sqrt(rho_a * rho_a + sigma_a * x);
-    const double db = std::sqrt(rho_b * rho_b + sigma_b * x);
-    const double value = radius_sum - da - db;
-    const double slope = -0.5 * (sigma_a / da + sigma_b / db);
-    const double next = std::max(0.0, x - value / slope);
-    const bool done = std::abs(next - x) <= 1e-12 * next;  // round-off is ~1e-14 of x
-    x = next;
-    if (done) break;
+// Half length L of the even chord g(lambda) = R - sqrt(rho_a^2 + sigma_a lambda^2) -
+// sqrt(rho_b^2 + sigma_b lambda^2), R = r_a + r_b, rho = r - delta/2, in closed form. With
+// u, v the two square roots at x = L^2: u + v = R, so u - v = (u^2 - v^2)/R and 2 R u =
+// R^2 + A - B + (sigma_a - sigma_b) x (A = rho_a^2, B = rho_b^2); squared, with u^2 = A +
+// sigma_a x, a quadratic in x:
+//   k^2 x^2 - c x + c_0 = 0,  k = sigma_a - sigma_b,
+//   c = 2 (sigma_a (R^2 - A + B) + sigma_b (R^2 + A - B)) > 0 (R > rho_a + rho_b),
+//   c_0 = (R^2 + A - B)^2 - 4 R^2 A = ((R - rho_a)^2 - B)((R + rho_a)^2 - B)
+//       = 4 r_a r_b delta (2 R - delta)   (R - rho_a - rho_b = delta: no cancellation).
+// Squaring admits the branch |u - v| = R, whose root is the larger (|u - v| < u + v, both
+// grow with x); the chord's is the smaller, x = 2 c_0 / (c + sqrt(c^2 - 4 k^2 c_0)), where
+// 4 k^2 c_0 / c^2 ~ delta/R: no cancellation either.
+double even_chord_reach(double r_a, double r_b, double overlap, double rho_a, double sigma_a,
+                        double rho_b, double sigma_b) {
+  const double radius_sum = r_a + r_b;
+  const double r2 = radius_sum * radius_sum, a2 = rho_a * rho_a, b2 = rho_b * rho_b;
+  const double k = sigma_a - sigma_b;
+  const double c = 2.0 * (sigma_a * (r2 - a2 + b2) + sigma_b * (r2 + a2 - b2));
+  const double c0 = 4.0 * r_a * r_b * overlap * (2.0 * radius_sum - overlap);
+  return std::sqrt(2.0 * c0 / (c + std::sqrt(std::max(0.0, c * c - 4.0 * k * k * c0))));
+}
+
+// The depth along the chord in scalars. x0 lies on the line through P along n and on the
+// line through Q: x0 - P = rho_a n, x0 - Q = -rho_b n, rho = r - delta/2 (where the axes
+// meet, n is set by a rule and x0 - Q is off that by at most 2 |Q - P| < 2e-9 (r_i + r_j)).
+// So for X = x0 + lambda m (m normal to n) and F = P or Q on an axis, |X - F|^2 = rho^2 +
+// lambda^2, and the squared distance of X from the axis segment is
+//   d^2 = rho^2 + lambda^2 + (t - clamp(t))^2 - (t - f)^2,
+// t = z + lambda along the axial coordinate of X's foot on the axis line (z that of x0,
+// along = m.axis), f that of F, clamp to [-h, h] (Pythagoras on the line, plus the part of
+// the foot beyond the segment). Each evaluation is a few multiply-adds and a square root.
+struct ChordAxis {
+  double rho2 = 0.0;   // rho^2
+  double z = 0.0;      // axial coordinate of x0's foot (f itself on a side)
+  double f = 0.0;      // axial coordinate of F
+  double along = 0.0;  // m.axis (0 for a sphere: it has no foot to move)
+  double h = 0.0;      // half length
+  double sigma = 1.0;  // d^2 = rho^2 + sigma lambda^2 while the foot keeps its piece
+  bool cap = false;    // touched with an end sphere (F at an end)
+
+  ChordAxis(const Capsule& c, double f_of_f, double z_of_x0, double rho, const Vec3& m)
+      : rho2(rho * rho), f(f_of_f), h(c.half_length) {
+    cap = h > 0.0 && std::abs(f) == h;
+    along = h > 0.0 ? m.dot(c.axis) : 0.0;
+    // On a side the foot of x0 is F's (x0 - F is normal to the axis).
+    z = cap ? z_of_x0 : f;
+    sigma = cap ? 1.0 : (1.0 - along) * (1.0 + along);
   }
-  const double lambda = std::sqrt(x);
-  if (!fits(lambda)) return false;
-  double integral = 0.0;
-  for (int k = 0; k < 2; ++k) {
-    for (const double side : {-1.0, 1.0}) {
-      const double t = 0.5 * lambda * (1.0 + side * kGaussNodes[k]);
-      const double depth = radius_sum - std::sqrt(rho_a * rho_a + sigma_a * t * t) -
-                           std::sqrt(rho_b * rho_b + sigma_b * t * t);
-      integral += lambda * kGaussWeights[k] * std::max(0.0, depth);  // 2 halves x lambda/2
+  // Whether the foot of x0 + lambda m keeps x0's piece: inside the segment on a side, beyond
+  // the end on an end sphere (the foot is linear in lambda: checking chord ends suffices).
+  // There d^2 = rho^2 + sigma lambda^2.
+  bool keeps(double lambda) const {
+    const double t = z + lambda * along;
+    return cap ? (f > 0.0 ? t >= h : t <= -h) : std::abs(t) <= h;
+  }
+  // d and its derivative in lambda (0 where d = 0).
+  double distance(double lambda, double& slope) const {
+    const double t = z + lambda * along;
+    const double excess = t - std::clamp(t, -h, h), axial = t - f;
+    const double d =
+        std::sqrt(std::max(0.0, rho2 + lambda * lambda + excess * excess - axial * axial));
+    slope = d > 0.0 ? (lambda + along * (excess - axial)) / d : 0.0;
+    return d;
+  }
+};
+
+// The chord of the depth sum g(lambda) = R - d_a - d_b, R = r_a + r_b, along m through x0 (u,
+// w: axial coordinates of P and Q; z_a, z_b: those of x0). g is concave (a distance to a
+// convex set is convex), g(0) = delta > 0, so {g > 0} is one interval around lambda = 0.
+// - While both feet keep their pieces (each body a sphere, touched on its side with the
+//   foot inside, or touched with an end sphere with the foot beyond that end) g is even,
+//   R - sqrt(rho_a^2 + sigma_a lambda^2) - sqrt(rho_b^2 + sigma_b lambda^2), and its root
+//   is even_chord_reach. When the feet keep their pieces there, that is the chord (the
+//   Hertz patch of a crossing: a sphere, an element across a joint, a single-element sphere
+//   on a cylinder side); its point is x0.
+// - Else, on each side where a foot leaves its piece before the even reach, the chord end is
+//   the bracketed Newton root (chord_end) of g started at the even reach: an end sphere's
+//   foot crossing the end's plane (the partner lies along the element near its end, most
+//   chords near joints) makes g larger beyond (the axis line is nearer than the end point),
+//   so the first step goes out from inside; a side's foot leaving its segment makes g
+//   smaller (the end is farther than the line), so Newton approaches from outside. Without an
+//   even reach (parallel sides: sigma_a + sigma_b ~ 0) the search starts where g <= 0 for
+//   sure.
+// The integral of g and its first moment: the 4-point rule on each piece between the points
+// where a foot on an axis crosses a segment end (g is analytic inside a piece: square roots
+// of quadratics whose curvature scale, ~r, is much longer than the chord across the axes),
+// on each half of an even chord.
+Chord chord_of(const Capsule& a, double u, double z_a, const Capsule& b, double w, double z_b,
+               double overlap, const Vec3& x0, const Vec3& m) {
+  const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
+  const ChordAxis ca(a, u, z_a, rho_a, m), cb(b, w, z_b, rho_b, m);
+  const double radius_sum = a.radius + b.radius;
+  const bool has_reach = rho_a > 0.0 && rho_b > 0.0 && ca.sigma + cb.sigma > 1e-12;
+  const double reach =
+      has_reach ? even_chord_reach(a.radius, b.radius, overlap, rho_a, ca.sigma, rho_b, cb.sigma)
+                : 0.0;
+  const bool forward_even = has_reach && ca.keeps(reach) && cb.keeps(reach);
+  const bool backward_even = has_reach && ca.keeps(-reach) && cb.keeps(-reach);
+  if (forward_even && backward_even) {
+    const auto even_depth = [&](double lambda) {
+      return radius_sum - std::sqrt(ca.rho2 + ca.sigma * lambda * lambda) -
+             std::sqrt(cb.rho2 + cb.sigma * lambda * lambda);
+    };
+    double integral = 0.0, moment = 0.0;
+    gauss_piece(even_depth, 0.0, reach, integral, moment);
+    return Chord{reach, reach, 2.0 * integral, 0.0};  // even: twice the half, centred on x0
+  }
+  const auto depth = [&](double lambda, double& slope) {
+    double slope_a, slope_b;
+    const double d_a = ca.distance(lambda, slope_a), d_b = cb.distance(lambda, slope_b);
+    slope = -slope_a - slope_b;
+    return radius_sum - d_a - d_b;
+  };
+  // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
+  const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
+                                  (x0 - b.centre).norm() + b.half_length + b.radius);
+  // 1e-12 of the radii: far below anything the force can resolve, and a few Newton steps
+  // from any start (quadratic convergence).
+  const double tolerance = 1e-12 * radius_sum;
+  const double quadratic_stop = 0.1 * tolerance * std::min(rho_a, rho_b) * overlap;
+  const auto end = [&](double direction) {
+    const auto along_direction = [&](double lambda, double& g, double& slope) {
+      g = depth(direction * lambda, slope);
+      slope *= direction;
+    };
+    return chord_end(along_direction, 0.0, has_reach ? reach : outside, outside, tolerance,
+                     quadratic_stop);
+  };
+  Chord chord;
+  chord.forward = forward_even ? reach : end(1.0);
+  chord.backward = backward_even ? reach : end(-1.0);
+  std::array<double, 6> cuts{};
+  int count = 0;
+  cuts[count++] = -chord.backward;
+  for (const ChordAxis* c : {&ca, &cb}) {
+    if (std::abs(c->along) < 1e-12) continue;  // the chord crosses this axis: one foot only
+    for (const double bound : {-c->h, c->h}) {
+      const double cut = (bound - c->z) / c->along;
+      if (cut > -chord.backward && cut < chord.forward) cuts[count++] = cut;
     }
   }
-  chord = Chord{lambda, lambda, integral, 0.0};
-  return true;
+  cuts[count++] = chord.forward;
+  for (int i = 1; i < count; ++i) {  // insertion sort of at most 6 values
+    for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j)
+      std::swap(cuts[j], cuts[j - 1]);
+  }
+  const auto value = [&](double lambda) {
+    double slope;
+    return depth(lambda, slope);
+  };
+  double moment = 0.0;
+  for (int piece = 0; piece + 1 < count; ++piece)
+    gauss_piece(value, cuts[piece], cuts[piece + 1], chord.integral, moment);
+  chord.centre =
+      chord.integral > 0.0 ? moment / chord.integral : 0.5 * (chord.forward - chord.backward);
+  return chord;
 }
 
 ContactPattern pattern_of(const Capsule& a, double u, const Capsule& b, double w) {
@@ -326,8 +321,7 @@ AxisStep axis_step(const Capsule& a, const Capsule& b) {
 // Steps 2-4 from step 1.
 ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step);
 
-// Step 2, shared by the general path and the sphere shortcut (so they give the same bits):
-// the normal from P to Q (or by the fixed rule where the axes meet), overlap and touching.
+// Step 2: the normal from P to Q (or by the fixed rule where the axes meet), overlap and touching.
 ContactGeometry normal_and_overlap(const Capsule& a, const Capsule& b, const Vec3& pq,
                                    double distance, double radius_sum, const Vec3& axis_cross,
                                    double sin2) {
@@ -337,48 +331,6 @@ ContactGeometry normal_and_overlap(const Capsule& a, const Capsule& b, const Vec
                  : normal_of_meeting_axes(a, b, axis_cross, sin2);
   g.overlap = radius_sum - distance;
   g.touching = g.overlap > 0.0;
-  return g;
-}
-
-// segment_segment for two spheres (half lengths 0), the same arithmetic with what is
-// known in advance folded in: P and Q are the centres (s = t = 0, end_end), the cap
-// weights are 1 (a sphere is all cap), so the relative curvature is isotropic,
-// K = 1/r_i + 1/r_j with M = 0, the chord is not searched (its weight is the anisotropy,
-// ~1e-16 here) and the point is x0. Every expression that remains is the general path's,
-// term for term, so the result is bit-identical (tested).
-ContactGeometry sphere_sphere(const Capsule& a, const Capsule& b) {
-  const Vec3 axis_cross = a.axis.cross(b.axis);
-  const double sin2 = axis_cross.squaredNorm();
-  const Vec3 pq = b.centre - a.centre;
-  const double distance = pq.norm();
-  const double radius_sum = a.radius + b.radius;
-
-  ContactGeometry g = normal_and_overlap(a, b, pq, distance, radius_sum, axis_cross, sin2);
-  g.s = 0.0;
-  g.t = 0.0;
-  g.pattern = ContactPattern::end_end;
-  g.crossing_sine = std::min(1.0, std::sqrt(sin2));
-  g.point = a.centre + (a.radius - 0.5 * g.overlap) * g.normal;
-  if (g.touching) {
-    // relative_curvature with c_i = c_j = 0: M = 0, spread = 0, trace_gap = k_sum.
-    const double k_i = 1.0 / a.radius, k_j = 1.0 / b.radius, k_sum = k_i + k_j;
-    const double k_max = k_sum - 0.5 * (0.0 + 0.0 - 0.0);
-    const double det = k_sum * (k_i + k_j) + 0.0;
-    const double k_min = std::clamp(det / k_max, 0.0, k_max);
-    const double anisotropy = (k_max - k_min) / (k_max + k_min);
-    if (anisotropy >= kNegligibleAnisotropy) return segment_segment_general(a, b);
-    // The blend of an empty chord with the isotropic one (anisotropy < kIsotropyBlend).
-    const double own = anisotropy / kIsotropyBlend;
-    const double isotropic_length = 2.0 * std::sqrt(2.0 * g.overlap / (0.5 * (k_min + k_max)));
-    g.line_length = own * 0.0 + (1.0 - own) * isotropic_length;
-    g.line_depth_integral = own * 0.0 + (1.0 - own) * (2.0 / 3.0) * isotropic_length * g.overlap;
-    g.cap_weight_i = 1.0;
-    g.cap_weight_j = 1.0;
-    g.curvature_min = k_min;
-    g.curvature_max = k_max;
-  }
-  g.lever_i = g.point - a.centre;
-  g.lever_j = g.point - b.centre;
   return g;
 }
 
@@ -421,7 +373,8 @@ bool touching_geometry_general(const Capsule& a, const Capsule& b, ContactGeomet
 }
 
 ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
-  if (a.half_length == 0.0 && b.half_length == 0.0) return sphere_sphere(a, b);
+  ContactGeometry g;
+  if (a.half_length == 0.0 && b.half_length == 0.0 && touching_spheres(a, b, g)) return g;
   return segment_segment_general(a, b);
 }
 
@@ -458,43 +411,8 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     const RelativeCurvature k0 = frame.at(w_a, w_b);
     // One chord, along direction m with curvature k_m there: closed form for a crossing
     // inside both cylinders, else the bracketed search and the piecewise quadrature.
-    const auto chord_along = [&](const Vec3& m, double k_m) {
-      // First guess: the Hertz ellipse's reach, sqrt(2 delta / K_m).
-      const double hertz_reach = k_m > 0.0 ? std::sqrt(2.0 * g.overlap / k_m) : 0.0;
-      Chord chord;
-      // Each body a sphere or touched on its cylinder side (the foot inside its segment,
-      // no cap weight): the depth along the chord is sqrt-of-quadratic on both.
-      // Or touched with an end sphere only (P or Q at an end): crossing_chord checks that
-      // the foot stays there.
-      const bool side_a = a.half_length == 0.0 || std::abs(ax.u) == a.half_length ||
-                          (std::abs(ax.u) < a.half_length && w_a == 0.0);
-      const bool side_b = b.half_length == 0.0 || std::abs(ax.w) == b.half_length ||
-                          (std::abs(ax.w) < b.half_length && w_b == 0.0);
-      if (side_a && side_b && hertz_reach > 0.0 &&
-          crossing_chord(a, ax.u, z_a, b, ax.w, z_b, g.overlap, m, hertz_reach, chord)) {
-        return chord;
-      }
-      const ChordFunction depth(a, b, x0, m);
-      // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
-      const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
-                                      (x0 - b.centre).norm() + b.half_length + b.radius);
-      // The general search starts there too: of 0.9, 1.0, 1.05 and 1.2 of the Hertz reach,
-      // 1.0 needs the fewest evaluations on the benchmark packings (docs/benchmarks.md). A
-      // first step from inside lands outside, after which the iterates approach the root
-      // monotonically.
-      const double guess = hertz_reach > 0.0 ? hertz_reach : outside;
-      // 1e-12 of the radii: far below anything the force can resolve, and a few Newton
-      // steps from any start (quadratic convergence).
-      const double tolerance = 1e-12 * radius_sum;
-      const double rho_min = std::min(a.radius, b.radius) - 0.5 * g.overlap;
-      const double quadratic_stop = 0.1 * tolerance * rho_min * g.overlap;
-      chord.forward = depth.root(+1.0, guess, outside, tolerance, quadratic_stop);
-      chord.backward = depth.root(-1.0, guess, outside, tolerance, quadratic_stop);
-      double moment = 0.0;
-      depth.integrate(chord.backward, chord.forward, chord.integral, moment);
-      chord.centre =
-          chord.integral > 0.0 ? moment / chord.integral : 0.5 * (chord.forward - chord.backward);
-      return chord;
+    const auto chord_along = [&](const Vec3& m) {
+      return chord_of(a, ax.u, z_a, b, ax.w, z_b, g.overlap, x0, m);
     };
     const Vec3& major = k0.major_direction;
     // At (or within 1e-12 of) isotropy the chord's weight in the blend below is nil: skip
@@ -503,7 +421,7 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     // result: round-off.
     const double anisotropy = (k0.max - k0.min) / (k0.max + k0.min);
     const bool chord_counts = anisotropy >= kNegligibleAnisotropy;
-    const Chord chord = chord_counts ? chord_along(major, k0.min) : Chord{};
+    const Chord chord = chord_counts ? chord_along(major) : Chord{};
     g.line_length = chord.forward + chord.backward;
     g.line_depth_integral = chord.integral;
     // The contact point is the depth-weighted centre of the chord (the centre of the line

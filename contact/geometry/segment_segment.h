@@ -20,9 +20,13 @@
 //    the axes, so the point is the middle of the contact line; for slightly tilted ones it
 //    moves towards the deeper end. As the crossing angle passes through zero (where P jumps
 //    from one end of the overlap to the other) the point moves continuously.
-//    Cost: a crossing inside both cylinders (the common case) is solved in closed form
-//    (a scalar Newton iteration); other contacts need a bracketed Newton search for each
-//    chord end and a piecewise Gauss quadrature (a few tens of distance evaluations).
+//    Cost: a chord whose feet on both axes keep their piece (inside a segment, or beyond
+//    the touching end) has its half length in closed form; one that crosses the plane of
+//    a touching end on one side (a partner along an element near its end, as at joints)
+//    has one end in closed form and the other by a few Newton steps of a scalar formula;
+//    both are integrated by the 4-point rule on the pieces between foot crossings. Other
+//    contacts need a bracketed Newton search for each chord end and a piecewise Gauss
+//    quadrature over the distance to both axis segments (a few tens of evaluations).
 //    Near an isotropic relative curvature (K_max/K_min < 1.5, where m is ill-defined and
 //    swaps by 90 degrees through isotropy) the chord is blended towards the isotropic
 //    estimate (no shift of the point, parabolic chord of length 2 sqrt(2 delta/K)).
@@ -43,8 +47,8 @@ namespace fiberdem {
 /// crossing_sine, point (= x0) and the levers are filled.
 ContactGeometry segment_segment(const Capsule& a, const Capsule& b);
 
-/// segment_segment without the shortcut for two spheres (which gives the same bits): for
-/// tests of that shortcut.
+/// segment_segment without the shortcut for two spheres (touching_spheres, which gives the
+/// same bits): for tests of that shortcut.
 ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b);
 
 /// touching_geometry for capsules that are not both spheres (out of line).

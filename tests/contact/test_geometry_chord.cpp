@@ -37,6 +37,19 @@ double round_off(double x) {
   return std::max(1e-12, 1e-15 / x);
 }
 
+// g with its chord's results (steps 3-4) replaced by the oracle's.
+ContactGeometry with_oracle_chord(const ContactGeometry& g, const oracle::Chord& o) {
+  ContactGeometry exact = g;
+  exact.line_length = o.line_length;
+  exact.line_depth_integral = o.line_depth_integral;
+  exact.point = o.point;
+  exact.cap_weight_i = o.cap_weight_i;
+  exact.cap_weight_j = o.cap_weight_j;
+  exact.curvature_min = o.curvature_min;
+  exact.curvature_max = o.curvature_max;
+  return exact;
+}
+
 // The power law C x^p through the largest error per bin of x (a quarter decade wide),
 // by least squares in log-log over the bins whose largest error is above round-off
 // (1e-11), then C as the smallest constant that covers every sample's error above its
@@ -118,14 +131,7 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
                     (o.point - fine.point).norm() / r});
     }
     worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
-    ContactGeometry exact = g;
-    exact.line_length = o.line_length;
-    exact.line_depth_integral = o.line_depth_integral;
-    exact.point = o.point;
-    exact.cap_weight_i = o.cap_weight_i;
-    exact.cap_weight_j = o.cap_weight_j;
-    exact.curvature_min = o.curvature_min;
-    exact.curvature_max = o.curvature_max;
+    const ContactGeometry exact = with_oracle_chord(g, o);
     const NormalForce f = law.force(g), fo = law.force(exact);
     line_branch += fo.line_contact;
     depth.push_back(g.overlap / r);
@@ -254,4 +260,78 @@ TEST_CASE("segment_segment: a sphere against a cylinder side has the exact chord
       }
     }
   }
+}
+
+// The chords that cross the plane of a touching end (segment_segment.h, "Cost"): an end sphere
+// of a (centre E, axis z) touched by the side of b, or by a sphere (a joint sphere), with
+// x0 beyond the end plane by rho sin(phi) and b's axis tilted by theta out of that plane,
+// so that the foot of the chord on a's axis crosses the plane at lambda_c = rho sin(phi) /
+// |m.axis_a| inside the chord on one side. There the depth of a is to its axis line, and
+// the chord end is found by a few Newton steps of the scalar depth started at the even
+// chord's reach; on the other side it is the even reach itself. Each is compared with the
+// oracle (bisection on vector distances, 16 x 10-point Gauss per piece) under the bounds of
+// "the chord agrees with its definition" above, which come from the 4-point rule's error
+// (C (delta/r)^3 plus round-off; here measured below a fifth of each C) and from the Newton
+// stop at 1e-12 of the radii (line_length). Both argument orders, rotated and moved at
+// random. A crossing chord is asymmetric, so its point leaves x0: such samples are counted.
+TEST_CASE("segment_segment: chords crossing an end plane agree with their definition",
+          "[contact][segment_segment][chord]") {
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double r = 1.2e-3;
+  ContactMaterialPair material;
+  material.youngs_modulus_i = material.youngs_modulus_j = 1e7;
+  material.poisson_ratio_i = material.poisson_ratio_j = 0.3;
+  const KidokoroNormal law{KidokoroNormal::Params(material)};
+  int samples = 0, shifted = 0;
+  double worst_length = 0.0, worst_ratio = 0.0;
+  for (int k = 0; k < 6000; ++k) {
+    const double r_b = k % 3 == 0 ? r : r * (0.5 + uniform(rng));
+    const double delta = r * std::pow(10.0, -3.0 + 2.3 * uniform(rng));  // 1e-3 r to 0.2 r
+    const double phi = 0.3 * uniform(rng), theta = 0.2 + 1.2 * uniform(rng);
+    const Vec3 n(0.0, std::cos(phi), std::sin(phi));
+    const Vec3 b_axis = std::cos(theta) * Vec3::UnitX() +
+                        std::sin(theta) * Vec3(0.0, std::sin(phi), -std::cos(phi));
+    const double h_a = 1.5 * r, h_b = k % 4 == 3 ? 0.0 : 1.5 * r;  // every fourth b a sphere
+    const Vec3 end = Vec3(0.0, 0.0, h_a);
+    // Q inside b's segment: b's centre moved along its axis by up to half its half length.
+    const Vec3 b_centre = end + (r + r_b - delta) * n + (uniform(rng) - 0.5) * h_b * b_axis;
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(6.3 * uniform(rng), random_unit(rng)));
+    const Vec3 shift = Vec3(uniform(rng), uniform(rng), uniform(rng)) * 0.01;
+    const Capsule a{shift, turn * Vec3::UnitZ(), h_a, r};
+    const Capsule b{shift + turn * b_centre, turn * b_axis, h_b, r_b};
+    const bool a_first = k % 2 == 0;
+    const ContactGeometry g = a_first ? segment_segment(a, b) : segment_segment(b, a);
+    REQUIRE(g.touching);
+    const Capsule& first = a_first ? a : b;
+    const Capsule& second = a_first ? b : a;
+    const oracle::Chord o =
+        oracle::contact_chord(first, second, axis_point(first, g.s), g.normal, g.overlap);
+    ++samples;
+    const Vec3 x0 = axis_point(first, g.s) + (first.radius - 0.5 * g.overlap) * g.normal;
+    shifted += (o.point - x0).norm() > 1e-6 * r;
+    worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
+    const ContactGeometry exact = with_oracle_chord(g, o);
+    const double x = g.overlap / r, cube = x * x * x;
+    const double errors[][2] = {
+        {relative(g.line_depth_integral, o.line_depth_integral), 0.15},
+        {(g.point - o.point).norm() / r, 0.02},
+        {relative(law.force(g).force, law.force(exact).force), 0.006},
+        {relative(law.force(g).stiffness, law.force(exact).stiffness), 0.006},
+        {std::max(std::abs(g.cap_weight_i - o.cap_weight_i),
+                  std::abs(g.cap_weight_j - o.cap_weight_j)),
+         0.03},
+    };
+    for (const auto& [error, c] : errors)
+      worst_ratio = std::max(worst_ratio, (error - round_off(x)) / (c * cube));
+  }
+  std::printf(
+      "end-plane chords vs oracle: %d samples, %d shifted, line_length worst %g, "
+      "worst error/bound %g\n",
+      samples, shifted, worst_length, worst_ratio);
+  INFO("samples " << samples << ", shifted " << shifted << ", line_length worst " << worst_length
+                  << ", worst error/bound " << worst_ratio);
+  CHECK(shifted > samples / 3);  // most of the draw crosses the plane inside the chord
+  CHECK(worst_length < 1e-9);
+  CHECK(worst_ratio < 1.0);
 }
