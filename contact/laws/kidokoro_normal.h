@@ -91,7 +91,9 @@ struct KidokoroNormal {
     return c * c / std::sqrt(product);
   }
 
-  NormalForce force(const ContactGeometry& g) const {
+  /// Always inlined: it runs once per touching contact inside the pair, joint and wall loops
+  /// (ContactModel::force, itself inlined there), where the geometry then stays in registers.
+  [[gnu::always_inline]] inline NormalForce force(const ContactGeometry& g) const {
     NormalForce out;
     if (!g.touching || !(g.overlap > 0.0)) return out;
     const double e_star = params.effective_modulus, delta = g.overlap;
