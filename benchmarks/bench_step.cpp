@@ -443,6 +443,21 @@ int main(int argc, char** argv) {
   std::string rss_case;
   int repeats = 5, warmup = 200, steps = 0, reorder = 0, memory = 0;
   double skin = 0.0;
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
+      std::printf(
+          "usage: bench_step [--case a,b,c] [--steps N] [--warmup N] [--repeats R]\n"
+          "                  [--threads LIST] [--cache DIR] [--skin F] [--reorder N]\n"
+          "                  [--memory 1] [--prep-time S]\n"
+          "Times the full step on the prepared packings (a) 550 AR-25 fibers, (b) ten times\n"
+          "that, (c) 5000 spheres; see the comment at the top of benchmarks/bench_step.cpp\n"
+          "and docs/benchmarks.md.\n");
+      return 0;
+    }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "option %s needs a value (bench_step --help)\n", argv[argc - 1]);
+    return 2;
+  }
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = argv[k], value = argv[k + 1];
     if (key == "--case")
