@@ -68,6 +68,7 @@ def main():
             row = overlap_census.census(f)[0]
         for key, value in EXPECTED.items():
             check(row[key] == value, f"hand-made scene: {key} = {row[key]}, expected {value}")
+        # The scene's overlaps are exact in mm; 1e-12 d leaves room for round-off only.
         check(abs(row["max_over_d"] - 0.35) < 1e-12, f"largest overlap {row['max_over_d']} d, expected 0.35")
 
         # A compression at 30 kPa, so that fibers overlap measurably.
@@ -84,6 +85,10 @@ def main():
             k = int(np.argmin(np.abs(strain - r["strain"])))
             check(abs(strain[k] - r["strain"]) < 1e-12, f"no sample at the snapshot strain {r['strain']}")
             check(r["pairs"] > 0, f"no overlapping pairs at strain {r['strain']}")
+            # Both take r_i + r_j - |Q - P| at the same closest points in doubles, by other
+            # arithmetic: they may differ by round-off (relative ~1e-15), amplified where the
+            # segments are nearly parallel; 1e-9 relative is far above that and far below any
+            # real disagreement (a missed pair or a wrong closest point moves it by > 1e-6).
             check(abs(r["max_over_d"] - monitor[k]) <= 1e-9 * max(monitor[k], 1e-12),
                   f"strain {r['strain']:.4f}: census {r['max_over_d']:.12g} d, monitor {monitor[k]:.12g} d")
     return check.exit_status("overlap census: hand-made scene and run monitor agree")
