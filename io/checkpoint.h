@@ -1,5 +1,6 @@
 // The checkpoint file DIR/<name>.checkpoint.h5 of a run: what it needs to go on exactly as
-// if it had never stopped (shared design: interface.md, "Restart and cluster").
+// if it had never stopped (docs/cluster.md, "Checkpoints" and "Restart";
+// the command line in docs/file-format.md).
 //
 // Layout: root attributes format, version, git_hash, config (the YAML that ran), result
 // (the result file's name, in the checkpoint's folder), started, wall_seconds, restarts;
