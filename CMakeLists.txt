@@ -36,6 +36,13 @@ if(FIBERDEM_SANITIZE)
   target_compile_options(fiberdem_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(fiberdem_options INTERFACE -fsanitize=address,undefined)
+  # Sanitizers raise the rate of false -Wmaybe-uninitialized warnings (GCC's manual,
+  # "Program Instrumentation Options"); GCC 12 gives one inside libstdc++'s own <regex>
+  # (a std::function moved in _NFA::_M_insert_lookahead). The Release build keeps the
+  # warning as an error, and ASan + UBSan catch the real thing at run time.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(fiberdem_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(FIBERDEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
