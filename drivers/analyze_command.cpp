@@ -69,6 +69,11 @@ ResultSummary summarize_result(const std::string& path) {
   r.steps = f.read_int_attribute("/provenance", "steps");
   r.wall_seconds = f.read_double_attribute("/provenance", "wall_seconds");
   try {
+    r.cpu_seconds = f.read_double_attribute("/provenance", "cpu_seconds");
+  } catch (const h5::H5Error&) {
+    r.cpu_seconds = NAN;  // written before CPU time was recorded
+  }
+  try {
     r.restarts = f.read_int_attribute("/provenance", "restarts");
   } catch (const h5::H5Error&) {
     r.restarts = 0;  // written before restarts existed
@@ -258,6 +263,7 @@ int analyze_command(const std::string& target, const std::string& csv_path,
   for (const std::string& c : analysis_csv_columns())
     header.push_back(c);
   header.push_back("error");
+  header.push_back("cpu_seconds");
   std::vector<std::string> rows;
   int failures = 0;
   for (const std::string& file : files) {
@@ -284,6 +290,7 @@ int analyze_command(const std::string& target, const std::string& csv_path,
     for (std::string& f : analysis_csv_fields(a))
       row.push_back(std::move(f));
     row.push_back(a.error);
+    row.push_back(csv_number(r.cpu_seconds));
     rows.push_back(csv_line(row));
   }
   std::printf("%s\n", csv_line(header).c_str());

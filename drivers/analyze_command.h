@@ -6,6 +6,7 @@
 // listed too, with the triaxial columns empty (nan).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct ResultSummary {
   long long elements = 0, steps = 0;
   double simulated_time = 0.0;  ///< last /timeseries/time, s
   double wall_seconds = 0.0;
+  double cpu_seconds = NAN;           ///< NaN in files written before CPU time was recorded
   double final_kinetic_energy = 0.0;  ///< J
   long long restarts = 0;             ///< times continued from a checkpoint
 };

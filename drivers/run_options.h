@@ -19,6 +19,7 @@ struct RunSummary {
   std::string result_path;
   std::uint64_t steps = 0;
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;  ///< of the whole process, every thread
   int threads = 1;
 };
 

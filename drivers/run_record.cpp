@@ -27,12 +27,13 @@ Provenance opening_provenance(const ExperimentConfig& config, int threads, doubl
 }
 
 void close_record(ResultWriter& out, Provenance& p, RunSummary& summary, std::uint64_t steps,
-                  std::chrono::steady_clock::time_point start, const std::string& status) {
-  summary.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                  const RunClock& clock, const std::string& status) {
+  summary.wall_seconds = clock.wall_seconds();
+  summary.cpu_seconds = clock.cpu_seconds();
   summary.steps = steps;
   p.steps = steps;
   p.wall_seconds = summary.wall_seconds;
+  p.cpu_seconds = summary.cpu_seconds;
   p.finished = utc_timestamp();
   p.status = status;
   out.write_provenance(p);

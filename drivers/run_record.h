@@ -2,10 +2,10 @@
 // and closes the file with, and the check that the state is still finite.
 #pragma once
 
-#include <chrono>
 #include <string>
 
 #include "core/element_store.h"
+#include "drivers/run_clock.h"
 #include "drivers/run_options.h"
 #include "io/config.h"
 #include "io/result_writer.h"
@@ -19,11 +19,10 @@ std::string result_path(const ExperimentConfig& config, const RunOptions& option
 Provenance opening_provenance(const ExperimentConfig& config, int threads, double time_step,
                               std::size_t elements);
 
-/// Closes a run's record: steps, wall time since `start`, finish time and status, written
-/// to the file and to the summary.
+/// Closes a run's record: steps, the wall and CPU time of `clock`, finish time and status,
+/// written to the file and to the summary.
 void close_record(ResultWriter& out, Provenance& provenance, RunSummary& summary,
-                  std::uint64_t steps, std::chrono::steady_clock::time_point start,
-                  const std::string& status);
+                  std::uint64_t steps, const RunClock& clock, const std::string& status);
 
 /// False when any position, velocity or angular velocity is not finite.
 bool state_is_finite(const ElementStore& store);

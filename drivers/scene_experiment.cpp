@@ -70,9 +70,9 @@ RunSummary run_scene_experiment(const ExperimentConfig& config, const RunOptions
     out.flush();
   };
 
-  const auto t0 = std::chrono::steady_clock::now();
+  const RunClock clock;
   auto finish = [&](const std::string& status) {
-    close_record(out, prov, summary, sim.steps_done(), t0, status);
+    close_record(out, prov, summary, sim.steps_done(), clock, status);
   };
 
   Progress progress(options.quiet);

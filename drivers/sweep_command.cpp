@@ -259,7 +259,7 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<SweepCase>& 
     header.push_back(c);
   for (const std::string& c : analysis_csv_columns())
     header.push_back(c);
-  for (const char* c : {"wall_seconds", "error", "file", "log", "restarts"})
+  for (const char* c : {"wall_seconds", "error", "file", "log", "restarts", "cpu_seconds"})
     header.push_back(c);
   std::string summary = csv_line(header) + "\n";
 
@@ -279,7 +279,7 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<SweepCase>& 
       row.push_back(value);
     row.insert(row.end(), {std::to_string(c.replica), std::to_string(c.seed), status});
     analysis::ReplicaOutcome outcome;
-    std::string wall = "nan", error, file, restarts;
+    std::string wall = "nan", error, file, restarts, cpu = "nan";
     if (status == "completed") {
       ++point_completed[c.point];
       file = c.name + ".h5";
@@ -288,6 +288,7 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<SweepCase>& 
         row.push_back(std::move(f));
       wall = csv_number(a.run.wall_seconds);
       restarts = std::to_string(a.run.restarts);
+      cpu = csv_number(a.run.cpu_seconds);
       error = a.error;
       if (a.analyzed) {
         outcome.analyzed = true;
@@ -306,7 +307,7 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<SweepCase>& 
     }
     points[c.point].push_back(outcome);
     const std::string log = fs::exists(dir / (c.name + ".log")) ? c.name + ".log" : "";
-    row.insert(row.end(), {wall, error, file, log, restarts});
+    row.insert(row.end(), {wall, error, file, log, restarts, cpu});
     summary += csv_line(row) + "\n";
   }
   write_atomically(dir / "summary.csv", summary);

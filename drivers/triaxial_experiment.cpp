@@ -251,11 +251,11 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     spdlog::info("continuing from step {} (t = {:.6g} s, {}), restart {}", sim.steps_done(),
                  sim.time(), run_state.compressing ? "compressing" : "preparing", prov.restarts);
 
-  // The wall clock of the run counts every attempt.
-  const auto t0 =
-      std::chrono::steady_clock::now() - seconds(resume ? resume->header.wall_seconds : 0.0);
+  // The clocks of the run count every attempt.
+  const RunClock clock(resume ? resume->header.wall_seconds : 0.0,
+                       resume ? resume->header.cpu_seconds : 0.0);
   auto finish = [&](const std::string& status) {
-    close_record(out, prov, summary, sim.steps_done(), t0, status);
+    close_record(out, prov, summary, sim.steps_done(), clock, status);
   };
   auto fail = [&](const std::string& why) {
     finish("failed: " + why);
@@ -307,7 +307,8 @@ RunSummary run_triaxial(const ExperimentConfig& config_in, const RunOptions& opt
     h.config_yaml = config.yaml;
     h.result_file = std::filesystem::path(summary.result_path).filename().string();
     h.started = prov.started;
-    h.wall_seconds = std::chrono::duration<double>(w0 - t0).count();
+    h.wall_seconds = clock.wall_seconds();
+    h.cpu_seconds = clock.cpu_seconds();
     h.restarts = prov.restarts;
     write_checkpoint(checkpoint_path, h, sim.state(), out.position(),
                      [&](h5::File& f) { write_triaxial_progress(f, run_state); });

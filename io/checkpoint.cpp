@@ -26,6 +26,7 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& h,
     f.write_attribute("/", "result", h.result_file);
     f.write_attribute("/", "started", h.started);
     f.write_attribute("/", "wall_seconds", h.wall_seconds);
+    f.write_attribute("/", "cpu_seconds", h.cpu_seconds);
     f.write_attribute("/", "restarts", h.restarts);
     write_simulation_state(f, "/simulation", state);
     std::string objects, names;
@@ -57,6 +58,11 @@ CheckpointHeader read_checkpoint_header(const h5::File& f) {
   h.result_file = f.read_string_attribute("/", "result");
   h.started = f.read_string_attribute("/", "started");
   h.wall_seconds = f.read_double_attribute("/", "wall_seconds");
+  try {
+    h.cpu_seconds = f.read_double_attribute("/", "cpu_seconds");
+  } catch (const h5::H5Error&) {
+    h.cpu_seconds = 0.0;  // written before CPU time was recorded: counts from this attempt
+  }
   h.restarts = static_cast<std::uint64_t>(f.read_int_attribute("/", "restarts"));
   return h;
 }

@@ -3,10 +3,11 @@
 // the command line in docs/file-format.md).
 //
 // Layout: root attributes format, version, git_hash, config (the YAML that ran), result
-// (the result file's name, in the checkpoint's folder), started, wall_seconds, restarts;
-// /simulation (io/simulation_state.h); /result (the result file's position: /result/objects
-// as newline-separated paths, /result/series_names and /result/series_rows); and a group
-// of the experiment's own (e.g. /triaxial), written by its driver through `extra`.
+// (the result file's name, in the checkpoint's folder), started, wall_seconds, cpu_seconds,
+// restarts; /simulation (io/simulation_state.h); /result (the result file's position:
+// /result/objects as newline-separated paths, /result/series_names and
+// /result/series_rows); and a group of the experiment's own (e.g. /triaxial), written by
+// its driver through `extra`.
 //
 // Atomic: the file is written under DIR/<name>.checkpoint.h5.tmp, closed, then renamed over
 // the old one (rename(2) on one file system), so a process killed at any moment, even by
@@ -32,6 +33,7 @@ struct CheckpointHeader {
   std::string result_file;        ///< file name of the result, next to the checkpoint
   std::string started;            ///< when the first attempt started, ISO 8601 UTC
   double wall_seconds = 0.0;      ///< wall time of every attempt up to the checkpoint
+  double cpu_seconds = 0.0;       ///< CPU time (all threads) of every attempt up to it
   std::uint64_t restarts = 0;     ///< restarts before the attempt that wrote it
 };
 

@@ -87,6 +87,7 @@ void ResultWriter::write_provenance(const Provenance& p) {
   file_.write_attribute(g, "seed", static_cast<std::int64_t>(p.seed));
   file_.write_attribute(g, "threads", static_cast<std::int64_t>(p.threads));
   file_.write_attribute(g, "wall_seconds", p.wall_seconds);
+  file_.write_attribute(g, "cpu_seconds", p.cpu_seconds);
   file_.write_attribute(g, "time_step", p.time_step);
   file_.write_attribute(g, "steps", static_cast<std::int64_t>(p.steps));
   file_.write_attribute(g, "elements", static_cast<std::int64_t>(p.elements));

@@ -29,6 +29,7 @@ struct Provenance {
   // Set when the run ends.
   std::uint64_t steps = 0;
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;        ///< CPU time of every thread and attempt
   std::string finished;            ///< ISO 8601, UTC; "" while running
   std::string status = "running";  ///< running | completed | interrupted | failed: <reason>
   std::uint64_t restarts = 0;      ///< times the run was continued from a checkpoint

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -86,6 +87,40 @@ inline pid_t spawn_fiberdem(const std::vector<std::string>& args,
     _exit(127);
   }
   return pid;
+}
+
+/// The rows of a CSV file as fields; a quoted field may hold commas (the sweep tables quote
+/// error messages).
+inline std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::string f;
+    bool quoted = false;
+    for (char ch : line) {
+      if (ch == '"')
+        quoted = !quoted;  // "" inside quotes toggles twice: fine for reading
+      else if (ch == ',' && !quoted) {
+        fields.push_back(f);
+        f.clear();
+      } else
+        f += ch;
+    }
+    fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+/// One CSV row by column name.
+inline std::map<std::string, std::string> row_map(const std::vector<std::string>& header,
+                                                  const std::vector<std::string>& row) {
+  std::map<std::string, std::string> m;
+  for (std::size_t i = 0; i < header.size() && i < row.size(); ++i)
+    m[header[i]] = row[i];
+  return m;
 }
 
 }  // namespace fiberdem::test

@@ -117,6 +117,7 @@ TEST_CASE(
     CHECK(r.read_string_attribute("/provenance", "status") == "interrupted");
   }
   // Continued on 2 threads, interrupted again in compression.
+  double cpu_at_checkpoint = 0.0;
   const std::uint64_t cut = prep_steps + (total_steps - prep_steps) / 2;
   const auto b = run_fiberdem(cmd("run --restart ", arg(checkpoint),
                                   " --quiet --threads 2 --stop-at-step ", std::to_string(cut)));
@@ -127,6 +128,8 @@ TEST_CASE(
     CHECK(c.read_int_attribute("/simulation", "steps") == static_cast<std::int64_t>(cut));
     CHECK(c.read_int_attribute("/triaxial", "compressing") == 1);
     CHECK(c.read_int_attribute("/", "restarts") == 1);
+    cpu_at_checkpoint = c.read_double_attribute("/", "cpu_seconds");
+    CHECK(cpu_at_checkpoint > 0);
   }
   // Finished on 1 thread.
   const auto c = run_fiberdem(cmd("run --restart ", arg(checkpoint), " --quiet --threads 1"));
@@ -138,6 +141,8 @@ TEST_CASE(
   const h5::File two = h5::File::open_read((dir / "restart.h5").string());
   CHECK(two.read_string_attribute("/provenance", "status") == "completed");
   CHECK(two.read_int_attribute("/provenance", "restarts") == 2);
+  // The CPU time counts every attempt: at least what the last checkpoint carried.
+  CHECK(two.read_double_attribute("/provenance", "cpu_seconds") > cpu_at_checkpoint);
   CHECK(two.read_int_attribute("/provenance", "steps") == static_cast<std::int64_t>(total_steps));
   const int compared = fiberdem::test::compare_results(one, two);
   CHECK(compared >= 40);

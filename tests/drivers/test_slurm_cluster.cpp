@@ -23,6 +23,8 @@
 #include "tests/test_support.h"
 #include "tests/tiny_triaxial.h"
 
+using fiberdem::test::read_csv;
+using fiberdem::test::row_map;
 using fiberdem::test::TempDir;
 using fiberdem::test::text_of;
 namespace fs = std::filesystem;
@@ -179,16 +181,14 @@ TEST_CASE(
 
   const std::string log = text_of(out / "sweep.log");
   INFO(log << text_of(out / "slurm/task-1.out") << text_of(out / "slurm/collect.out"));
-  std::istringstream summary(text_of(out / "summary.csv"));
-  std::string header, line;
-  std::getline(summary, header);
-  CHECK(header.ends_with(",restarts"));
+  const auto summary = read_csv(out / "summary.csv");
+  REQUIRE_FALSE(summary.empty());
   std::map<std::string, std::string> restarts;
-  while (std::getline(summary, line)) {
-    const std::string name = line.substr(0, line.find(','));
-    CHECK(restarts.count(name) == 0);  // every case exactly once
-    CHECK(line.find(",completed,") != std::string::npos);
-    restarts[name] = line.substr(line.rfind(',') + 1);
+  for (std::size_t i = 1; i < summary.size(); ++i) {
+    auto row = row_map(summary[0], summary[i]);
+    CHECK(restarts.count(row["case"]) == 0);  // every case exactly once
+    CHECK(row["status"] == "completed");
+    restarts[row["case"]] = row["restarts"];
   }
   REQUIRE(restarts.size() == 3);
   CHECK(restarts[cases[0].name] == "1");

@@ -23,6 +23,8 @@
 
 using namespace fiberdem;
 using fiberdem::test::kTinyTriaxial;
+using fiberdem::test::read_csv;
+using fiberdem::test::row_map;
 using fiberdem::test::run_fiberdem;
 using fiberdem::test::TempDir;
 namespace fs = std::filesystem;
@@ -38,37 +40,6 @@ vary:
   fibers.aspect_ratio: [2, 3]
   triaxial.initial_solid_fraction: [0.1, 0.7]
 )";
-
-std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields;
-    std::string f;
-    bool quoted = false;
-    for (char ch : line) {
-      if (ch == '"')
-        quoted = !quoted;  // "" inside quotes toggles twice: fine for reading
-      else if (ch == ',' && !quoted) {
-        fields.push_back(f);
-        f.clear();
-      } else
-        f += ch;
-    }
-    fields.push_back(f);
-    rows.push_back(fields);
-  }
-  return rows;
-}
-
-std::map<std::string, std::string> row_map(const std::vector<std::string>& header,
-                                           const std::vector<std::string>& row) {
-  std::map<std::string, std::string> m;
-  for (std::size_t i = 0; i < header.size() && i < row.size(); ++i)
-    m[header[i]] = row[i];
-  return m;
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -214,11 +185,26 @@ TEST_CASE("sweep through the binary: bad case reported, SIGKILL then --resume, t
   const auto summary = read_csv(out / "summary.csv");
   REQUIRE(summary.size() == 9);
   const auto& h = summary[0];
-  for (const char* col :
-       {"case", "fibers.aspect_ratio", "triaxial.initial_solid_fraction", "replica", "seed",
-        "status", "power_law_c", "c_stderr", "fit_r2", "regime", "beta_b", "peak_normalized_stress",
-        "final_normalized_stress", "initial_solid_fraction", "final_solid_fraction",
-        "solid_fraction_change", "wall_seconds", "error", "log"})
+  for (const char* col : {"case",
+                          "fibers.aspect_ratio",
+                          "triaxial.initial_solid_fraction",
+                          "replica",
+                          "seed",
+                          "status",
+                          "power_law_c",
+                          "c_stderr",
+                          "fit_r2",
+                          "regime",
+                          "beta_b",
+                          "peak_normalized_stress",
+                          "final_normalized_stress",
+                          "initial_solid_fraction",
+                          "final_solid_fraction",
+                          "solid_fraction_change",
+                          "wall_seconds",
+                          "error",
+                          "log",
+                          "cpu_seconds"})
     CHECK(std::find(h.begin(), h.end(), col) != h.end());
   int completed = 0, failed = 0;
   for (std::size_t i = 1; i < summary.size(); ++i) {
@@ -234,6 +220,7 @@ TEST_CASE("sweep through the binary: bad case reported, SIGKILL then --resume, t
       CHECK(row["status"] == "completed");
       CHECK(row["regime"] != "");
       CHECK(std::stod(row["wall_seconds"]) > 0);
+      CHECK(std::stod(row["cpu_seconds"]) > 0);
       CHECK(std::stod(row["peak_normalized_stress"]) > 0);
     }
     CHECK((row["seed"] == "7" || row["seed"] == "8"));

@@ -37,8 +37,8 @@ output:
   sample_time: 1.0e-3
 """
 
-PROVENANCE = ["version", "git_hash", "seed", "threads", "wall_seconds", "time_step", "steps",
-              "elements", "started", "finished"]
+PROVENANCE = ["version", "git_hash", "seed", "threads", "wall_seconds", "cpu_seconds", "time_step",
+              "steps", "elements", "started", "finished"]
 
 
 def main():

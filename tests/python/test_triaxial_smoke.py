@@ -35,8 +35,8 @@ def main():
             p = 1.0e4
             # Every dataset and attribute of the contract (docs/file-format.md, "Result file (HDF5)").
             check("config" in f.attrs and "experiment: triaxial" in f.attrs["config"], "/config attribute")
-            for a in ["version", "git_hash", "seed", "threads", "wall_seconds", "time_step", "steps",
-                      "elements", "started", "finished"]:
+            for a in ["version", "git_hash", "seed", "threads", "wall_seconds", "cpu_seconds", "time_step",
+                      "steps", "elements", "started", "finished"]:
                 check(a in f["provenance"].attrs, "/provenance attribute " + a)
             ts = f["timeseries"]
             for name in SERIES:
