@@ -9,8 +9,15 @@ Writes into STUDY_DIR:
 - curves/<case>.csv for every completed case: strain, (sigma_y - p)/p, solid fraction and
   coordination averaged over bins 0.005 of strain wide, centred on multiples of 0.005;
 - windows.csv: one row per completed case with the power-law exponent c over several
-  strain windows (fitted by `fiberdem analyze`, the one implementation of the fit), beta_b
-  at every bond-force sample, the prepared state and the run's cost.
+  strain windows (fitted by `fiberdem analyze`, the one implementation of the fit), the
+  onset of hardening (below), beta_b at every bond-force sample, the prepared state and the
+  run's cost.
+
+The onset of hardening is the first strain e = 0.15, 0.16, ... at which the local exponent,
+c fitted over [e - 0.05, e + 0.05], reaches 1 (the paper's "stress increases rapidly with
+increasing strain at large strains"), and the solid fraction there; empty when the local
+exponent stays below 1 to the end. It does not depend on a fit window over the whole curve:
+a packing whose onset comes well before the final strain has c > 1 over [0.1, end].
 
 The result files are read, never written: each is analysed as a temporary copy.
 
@@ -42,6 +49,10 @@ BIN = 0.005
 WINDOWS = [("c_0.1_0.5", 0.1, 0.5), ("c_0.05_0.3", 0.05, 0.3), ("c_0.05_0.5", 0.05, 0.5),
            ("slope_0.1_0.2", 0.1, 0.2), ("slope_0.2_0.3", 0.2, 0.3),
            ("slope_0.3_0.4", 0.3, 0.4), ("slope_0.4_0.5", 0.4, 0.5)]
+# The scan for the onset of hardening: window centres from ONSET_FIRST in steps of
+# ONSET_STEP, each window ONSET_HALF_WIDTH either side (the first is [0.1, 0.2], past the
+# initial rise, as the analysis default's fit).
+ONSET_FIRST, ONSET_STEP, ONSET_HALF_WIDTH = 0.15, 0.01, 0.05
 
 
 def default_binary():
@@ -80,6 +91,20 @@ def fitted_c(binary, path, lo, hi):
         return float(row["power_law_c"]) if row["power_law_c"] not in ("", "nan") else float("nan")
 
 
+def hardening_onset(local_c, final_strain):
+    """The first window centre e = ONSET_FIRST + k ONSET_STEP, with e + ONSET_HALF_WIDTH not
+    past final_strain, at which local_c(e - ONSET_HALF_WIDTH, e + ONSET_HALF_WIDTH) >= 1;
+    None when there is none. A NaN exponent (an invalid fit) does not count."""
+    k = 0
+    while True:
+        e = round(ONSET_FIRST + k * ONSET_STEP, 6)
+        if e + ONSET_HALF_WIDTH > final_strain + 1e-9:
+            return None
+        if local_c(e - ONSET_HALF_WIDTH, e + ONSET_HALF_WIDTH) >= 1.0:
+            return e
+        k += 1
+
+
 def export(sweep_dir, study_dir, binary):
     os.makedirs(os.path.join(study_dir, "curves"), exist_ok=True)
     for name in ("summary.csv", "phase_diagram.csv"):
@@ -93,6 +118,9 @@ def export(sweep_dir, study_dir, binary):
             path = os.path.join(tmp, case["file"])
             shutil.copyfile(src, path)
             cs = {label: fitted_c(binary, path, lo, hi) for label, lo, hi in WINDOWS}
+            with h5py.File(path, "r") as f:
+                final_strain = float(f["timeseries/strain"][-1])
+            onset = hardening_onset(lambda lo, hi: fitted_c(binary, path, lo, hi), final_strain)
             # Last: the default window, so the copy's /analysis is the default one.
             subprocess.run([binary, "analyze", path], capture_output=True, check=False)
             with h5py.File(path, "r") as f:
@@ -104,6 +132,12 @@ def export(sweep_dir, study_dir, binary):
                 beta_strains = a["bond_force_sample_strains"][:]
                 row = {"case": case["case"]}
                 row.update({k: "{:.4f}".format(v) for k, v in cs.items()})
+                at_onset = [r for r in curve if onset is not None and abs(r[0] - onset) < 0.5 * BIN]
+                row.update({
+                    "hardening_onset_strain": "" if onset is None else "{:.2f}".format(onset),
+                    "hardening_onset_solid_fraction":
+                        "{:.4f}".format(at_onset[0][2]) if at_onset else "",
+                })
                 row.update({
                     "final_normalized_stress": "{:.4f}".format(
                         float(a["final_normalized_stress"][()])),
@@ -120,6 +154,9 @@ def export(sweep_dir, study_dir, binary):
                     "elements": str(int(prov["elements"])),
                     "threads": str(int(prov["threads"])),
                     "wall_seconds": "{:.0f}".format(prov["wall_seconds"]),
+                    # Absent in files written before fiberdem recorded CPU time.
+                    "cpu_seconds": ("{:.0f}".format(prov["cpu_seconds"])
+                                    if "cpu_seconds" in prov else ""),
                 })
                 rows.append(row)
         with open(os.path.join(study_dir, "curves", case["case"] + ".csv"), "w",
