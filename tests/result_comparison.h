@@ -5,11 +5,11 @@
 
 #include <catch2/catch.hpp>
 
-#include <cstring>
 #include <string>
 #include <vector>
 
 #include "io/h5_file.h"
+#include "tests/same_bits.h"
 
 namespace fiberdem::test {
 
@@ -30,8 +30,7 @@ inline int compare_results(const h5::File& a, const h5::File& b, const std::stri
     try {
       const std::vector<double> x = a.read_doubles(path, &da), y = b.read_doubles(path, &db);
       CHECK(da == db);
-      CHECK((x.size() == y.size() &&
-             std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0));
+      CHECK(same_bits(x, y));
     } catch (const h5::H5Error&) {
       CHECK(a.read_string(path) == b.read_string(path));  // not numeric: a string
     }

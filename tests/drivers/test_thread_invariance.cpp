@@ -55,7 +55,7 @@ void compare_group(const h5::File& a, const h5::File& b, const std::string& grou
     }
     REQUIRE(da == db);
     REQUIRE(x.size() == y.size());
-    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+    CHECK(fiberdem::test::same_bits(x, y));
     ++compared;
   }
 }

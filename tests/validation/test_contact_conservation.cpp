@@ -20,12 +20,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <numbers>
 
 #include "drivers/simulation.h"
 #include "fiber/bond_pass.h"
 #include "io/config_parser.h"
+#include "tests/same_bits.h"
 #include "validation_support.h"
 
 using namespace fiberdem;
@@ -370,9 +370,7 @@ TEST_CASE("reproducibility: the same scene twice gives bit-identical states",
   report("reproducibility: contact-steps seen", static_cast<double>(touching_a));
   REQUIRE(touching_a > 0);  // contacts did happen
   CHECK(touching_a == touching_b);
-  auto same = [](const auto& x, const auto& y) {
-    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
-  };
+  auto same = [](const auto& x, const auto& y) { return fiberdem::test::same_bits(x, y); };
   CHECK(same(a.position, b.position));
   CHECK(same(a.orientation, b.orientation));
   CHECK(same(a.velocity, b.velocity));
