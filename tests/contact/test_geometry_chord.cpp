@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -48,6 +49,32 @@ ContactGeometry with_oracle_chord(const ContactGeometry& g, const oracle::Chord&
   exact.curvature_min = o.curvature_min;
   exact.curvature_max = o.curvature_max;
   return exact;
+}
+
+// The bounds on g's chord against the oracle's: each is C (delta/r)^3 plus round_off(delta/r),
+// with C as below (the reasons are in "the chord agrees with its definition").
+struct ChordBound {
+  const char* name;
+  double c;  // C of C (delta/r)^3
+};
+constexpr ChordBound kChordBounds[] = {{"depth integral", 0.15}, {"point/r", 0.02},
+                                       {"force", 0.006},         {"stiffness", 0.006},
+                                       {"cap weight", 0.03},     {"curvature*r", 0.04}};
+constexpr std::size_t kChordQuantities = std::size(kChordBounds);
+
+// g's differences from the oracle's chord, in the order of kChordBounds (relative, or in
+// units of r), the force law evaluated on g and on g with the oracle's chord.
+std::array<double, kChordQuantities> chord_errors(const ContactGeometry& g, const oracle::Chord& o,
+                                                  const KidokoroNormal& law, double r) {
+  const NormalForce f = law.force(g), fo = law.force(with_oracle_chord(g, o));
+  return {relative(g.line_depth_integral, o.line_depth_integral),
+          (g.point - o.point).norm() / r,
+          relative(f.force, fo.force),
+          relative(f.stiffness, fo.stiffness),
+          std::max(std::abs(g.cap_weight_i - o.cap_weight_i),
+                   std::abs(g.cap_weight_j - o.cap_weight_j)),
+          std::max(std::abs(g.curvature_min - o.curvature_min) * r,
+                   std::abs(g.curvature_max - o.curvature_max) * r)};
 }
 
 // The power law C x^p through the largest error per bin of x (a quarter decade wide),
@@ -96,7 +123,8 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
   int touching = 0, line_branch = 0, side_side = 0, end_side = 0, end_end = 0, sphere_side = 0;
   double worst_length = 0.0, oracle_error = 0.0;
   // Per sample: delta/r and the differences from the oracle (relative, or in units of r).
-  std::vector<double> depth, integral, point, force, stiffness, weight, curvature;
+  std::vector<double> depth;
+  std::vector<std::array<double, kChordQuantities>> errors;
   while (touching < 20000) {
     const int kind = touching % 4;
     const double ha = uniform(rng) < 0.05 ? 0.0 : (kind == 0 ? 1.5 * r : 2.4 * r * uniform(rng));
@@ -131,18 +159,9 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
                     (o.point - fine.point).norm() / r});
     }
     worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
-    const ContactGeometry exact = with_oracle_chord(g, o);
-    const NormalForce f = law.force(g), fo = law.force(exact);
-    line_branch += fo.line_contact;
+    line_branch += law.force(with_oracle_chord(g, o)).line_contact;
     depth.push_back(g.overlap / r);
-    integral.push_back(relative(g.line_depth_integral, o.line_depth_integral));
-    point.push_back((g.point - o.point).norm() / r);
-    force.push_back(relative(f.force, fo.force));
-    stiffness.push_back(relative(f.stiffness, fo.stiffness));
-    weight.push_back(std::max(std::abs(g.cap_weight_i - o.cap_weight_i),
-                              std::abs(g.cap_weight_j - o.cap_weight_j)));
-    curvature.push_back(std::max(std::abs(g.curvature_min - o.curvature_min) * r,
-                                 std::abs(g.curvature_max - o.curvature_max) * r));
+    errors.push_back(chord_errors(g, o, law, r));
   }
   // Bounds from the 4-point rule's error. Inside a piece the depth is a sum of square roots
   // of quadratics in lambda whose scale is ~r, over a chord of length ~sqrt(delta r): the
@@ -160,28 +179,19 @@ TEST_CASE("segment_segment: the chord agrees with its definition",
   // each half of the chord, not over the whole) lowered the worst depth integral to 1.8e-4
   // (p 3.05); the largest error/bound is 0.36 (curvature). The chord ends are solved to
   // round-off on every path: line_length 1.1e-12 (bound 1e-9).
-  struct Bound {
-    const char* name;
-    const std::vector<double>* error;
-    double c;  // C of C (delta/r)^3
-  };
-  const Bound bounds[] = {{"depth integral", &integral, 0.15},
-                          {"point/r", &point, 0.02},
-                          {"force", &force, 0.006},
-                          {"stiffness", &stiffness, 0.006},
-                          {"cap weight", &weight, 0.03},
-                          {"curvature*r", &curvature, 0.04}};
   std::ostringstream fits;
   double worst_ratio = 0.0;  // of (error - round-off) to the bound's C (delta/r)^3
-  for (const Bound& b : bounds) {
-    const PowerFit fit = fit_power(depth, *b.error);
+  for (std::size_t q = 0; q < kChordQuantities; ++q) {
+    const ChordBound& b = kChordBounds[q];
+    std::vector<double> error(errors.size());
+    for (std::size_t i = 0; i < errors.size(); ++i)
+      error[i] = errors[i][q];
+    const PowerFit fit = fit_power(depth, error);
     double ratio = 0.0;
-    for (std::size_t i = 0; i < depth.size(); ++i) {
-      ratio =
-          std::max(ratio, ((*b.error)[i] - round_off(depth[i])) / (b.c * std::pow(depth[i], 3.0)));
-    }
+    for (std::size_t i = 0; i < depth.size(); ++i)
+      ratio = std::max(ratio, (error[i] - round_off(depth[i])) / (b.c * std::pow(depth[i], 3.0)));
     worst_ratio = std::max(worst_ratio, ratio);
-    fits << b.name << ": worst " << *std::max_element(b.error->begin(), b.error->end()) << ", fit "
+    fits << b.name << ": worst " << *std::max_element(error.begin(), error.end()) << ", fit "
          << fit.c << " (delta/r)^" << fit.p << ", worst/bound " << ratio << "; ";
   }
   std::printf("chord vs oracle: line_length worst %g; %soracle error %g\n", worst_length,
@@ -311,19 +321,10 @@ TEST_CASE("segment_segment: chords crossing an end plane agree with their defini
     const Vec3 x0 = axis_point(first, g.s) + (first.radius - 0.5 * g.overlap) * g.normal;
     shifted += (o.point - x0).norm() > 1e-6 * r;
     worst_length = std::max(worst_length, relative(g.line_length, o.line_length));
-    const ContactGeometry exact = with_oracle_chord(g, o);
     const double x = g.overlap / r, cube = x * x * x;
-    const double errors[][2] = {
-        {relative(g.line_depth_integral, o.line_depth_integral), 0.15},
-        {(g.point - o.point).norm() / r, 0.02},
-        {relative(law.force(g).force, law.force(exact).force), 0.006},
-        {relative(law.force(g).stiffness, law.force(exact).stiffness), 0.006},
-        {std::max(std::abs(g.cap_weight_i - o.cap_weight_i),
-                  std::abs(g.cap_weight_j - o.cap_weight_j)),
-         0.03},
-    };
-    for (const auto& [error, c] : errors)
-      worst_ratio = std::max(worst_ratio, (error - round_off(x)) / (c * cube));
+    const auto errors = chord_errors(g, o, law, r);
+    for (std::size_t q = 0; q < kChordQuantities; ++q)
+      worst_ratio = std::max(worst_ratio, (errors[q] - round_off(x)) / (kChordBounds[q].c * cube));
   }
   std::printf(
       "end-plane chords vs oracle: %d samples, %d shifted, line_length worst %g, "
