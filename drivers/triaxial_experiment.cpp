@@ -102,6 +102,14 @@ PreparationCriteria preparation_criteria(const TriaxialConfig& tx, double dt) {
   return c;
 }
 
+bool preparation_criteria_met(const PreparationCheck& c, const PreparationCriteria& criteria) {
+  return c.stress_error < criteria.stress_tolerance && c.unbalanced_force < criteria.force_ratio &&
+         c.speed_ratio < criteria.speed_ratio &&
+         std::abs(c.solid_fraction - c.streak_fraction) <
+             criteria.fraction_drift * c.streak_fraction &&
+         c.coordination >= criteria.min_coordination;
+}
+
 PreparationCheck prepare_triaxial(Simulation& sim, TriaxialBox& box, const ServoParams& servo,
                                   const PreparationCriteria& criteria,
                                   const std::function<void(const PreparationCheck&)>& on_check,
@@ -121,12 +129,7 @@ PreparationCheck prepare_triaxial(Simulation& sim, TriaxialBox& box, const Servo
     check.solid_fraction = fiber_volume / box.volume();
     check.coordination = 2.0 * static_cast<double>(interfiber_contacts(sim)) / fibers;
     if (check.held == 0) check.streak_fraction = check.solid_fraction;
-    return check.stress_error < criteria.stress_tolerance &&
-           check.unbalanced_force < criteria.force_ratio &&
-           check.speed_ratio < criteria.speed_ratio &&
-           std::abs(check.solid_fraction - check.streak_fraction) <
-               criteria.fraction_drift * check.streak_fraction &&
-           check.coordination >= criteria.min_coordination;
+    return preparation_criteria_met(check, criteria);
   };
   return step_until_at_rest<PreparationCheck>(sim, box, servo, criteria, holds, on_check, from,
                                               after_step);

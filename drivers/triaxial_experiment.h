@@ -90,6 +90,10 @@ struct PreparationCheck {
   bool at_rest = false;           ///< held >= hold_checks
 };
 
+/// Whether one check's measurements meet every criterion (the packing is at rest once they
+/// do at hold_checks consecutive checks).
+bool preparation_criteria_met(const PreparationCheck& check, const PreparationCriteria& criteria);
+
 /// The preparation (step 2): sets the global damping, then steps with the box's servo walls
 /// at servo.pressure until the criteria hold or max_steps are done. on_check (if set) sees
 /// every check and may throw to stop. The caller restores the damping afterwards. Returns

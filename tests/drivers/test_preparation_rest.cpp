@@ -83,23 +83,21 @@ TEST_CASE("preparation: fibers wedged between frictional walls are not a packing
   criteria.max_steps = steps_for(0.4, sim.time_step());
   REQUIRE(criteria.min_coordination == 2.0);
 
-  // The streak of the criteria without the coordination, and the state it accepted.
+  // The streak of the criteria without the coordination (coordination is never negative),
+  // and the state it accepted.
+  PreparationCriteria others = criteria;
+  others.min_coordination = 0.0;
   int other_streak = 0;
   double fooled_fraction = 0.0, fooled_coordination = -1.0;
   const PreparationCheck last =
       prepare_triaxial(sim, box, servo, criteria, [&](const PreparationCheck& c) {
-        const bool others = c.stress_error < criteria.stress_tolerance &&
-                            c.unbalanced_force < criteria.force_ratio &&
-                            c.speed_ratio < criteria.speed_ratio &&
-                            std::abs(c.solid_fraction - c.streak_fraction) <
-                                criteria.fraction_drift * c.streak_fraction;
-        other_streak = others ? other_streak + 1 : 0;
+        other_streak = preparation_criteria_met(c, others) ? other_streak + 1 : 0;
         if (other_streak == criteria.hold_checks && fooled_coordination < 0.0) {
           fooled_fraction = c.solid_fraction;
           fooled_coordination = c.coordination;
         }
-        CHECK(c.coordination ==
-              Approx(2.0 * static_cast<double>(interfiber_contacts(sim)) / 100.0).epsilon(1e-12));
+        // 2 C / N_fibers, the same arithmetic: equal to the bit.
+        CHECK(c.coordination == 2.0 * static_cast<double>(interfiber_contacts(sim)) / 100.0);
       });
 
   // The scenario reproduces: the other criteria accepted a wedged, dilute state.
