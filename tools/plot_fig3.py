@@ -4,16 +4,25 @@ friction plane, one panel per confining pressure, a marker per parameter point s
 its regime (majority of replicas, from the sweep's phase_diagram.csv) and the mean c; a
 point none of whose replicas completed (e.g. preparation failed) is a grey cross.
 
-usage: tools/plot_fig3.py SWEEP_DIR [SWEEP_DIR ...] [-o PREFIX]
-writes PREFIX.png and PREFIX.svg (default: FIRST_SWEEP_DIR/fig3)
+usage: tools/plot_fig3.py DIR [DIR ...] [-o PREFIX]
+writes PREFIX.png, PREFIX.svg and PREFIX.csv, the points: pressure, AR, μ, the number of
+replicas, the mean c and its standard deviation over them, the regime (default: FIRST_DIR/fig3)
+
+A DIR is a sweep folder or a study folder exported by tools/reproduction.py (summary.csv
+and windows.csv, which holds every case's parameters). The cases of all study folders are
+pooled before they are grouped, so the replicas of one parameter point found in several
+studies (a case shared between figures) count together; docs/reproduction.md builds its
+Figure 3 so from the Figure 1, 2 and 4 studies and the rest of the grid.
 
 A sweep without phase_diagram.csv (or given as result files) is classified here from the
 cases' /analysis/regime by the same majority rule (ties: regime of the mean c with the
 default thresholds of docs/analysis.md).
 """
 import argparse
+import csv
 import math
 import os
+import statistics
 import sys
 from collections import Counter
 
@@ -39,13 +48,40 @@ def points_from_cases(cases):
         votes = Counter(r.regime for r in reps if r.regime != "undetermined")
         cs = [r.c for r in reps if math.isfinite(r.c)]
         c_mean = sum(cs) / len(cs) if cs else float("nan")
+        c_sd = statistics.stdev(cs) if len(cs) > 1 else float("nan")
         top = votes.most_common()
         if top and (len(top) == 1 or top[0][1] > top[1][1]):
             regime = top[0][0]
         else:
             regime = classify(c_mean)
-        points.append(dict(pressure=p, aspect_ratio=ar, friction=mu, regime=regime, c_mean=c_mean))
+        points.append(dict(pressure=p, aspect_ratio=ar, friction=mu, regime=regime, c_mean=c_mean,
+                           c_sd=c_sd, replicas=len(reps)))
     return points
+
+
+class StudyCase:
+    """A completed case of an exported study folder: its parameters from windows.csv, its c
+    and regime (the analysis default) from summary.csv."""
+
+    def __init__(self, summary, window):
+        self.pressure = float(window["confining_pressure"])
+        self.aspect_ratio = float(window["aspect_ratio"])
+        self.friction = float(window["friction"])
+        self.c = float(summary["power_law_c"])
+        self.regime = summary["regime"]
+
+
+def is_study(folder):
+    return os.path.exists(os.path.join(folder, "windows.csv"))
+
+
+def study_cases(folder):
+    summary = {r["case"]: r for r in sf.read_csv(os.path.join(folder, "summary.csv"))}
+    windows = sf.read_csv(os.path.join(folder, "windows.csv"))
+    if windows and "confining_pressure" not in windows[0]:
+        raise SystemExit("plot_fig3: {} was exported without the case parameters; export it "
+                         "again with tools/reproduction.py".format(folder))
+    return [StudyCase(summary[w["case"]], w) for w in windows]
 
 
 def points_from_sweep(folder):
@@ -75,14 +111,18 @@ def main():
     p.add_argument("inputs", nargs="+")
     p.add_argument("-o", "--output")
     a = p.parse_args()
-    points, loose = [], []
+    points, loose, pooled = [], [], []
     for item in a.inputs:
-        if os.path.isdir(item):
+        if os.path.isdir(item) and is_study(item):
+            pooled += study_cases(item)
+        elif os.path.isdir(item):
             points += points_from_sweep(item)
         else:
             loose.append(item)
     if loose:
         points += points_from_cases(sf.load_cases(loose))
+    if pooled:
+        points += points_from_cases(pooled)
     if not points:
         sys.stderr.write("plot_fig3: no phase-diagram points in {}\n".format(" ".join(a.inputs)))
         return 2
@@ -98,13 +138,32 @@ def main():
             if math.isfinite(pt["c_mean"]):
                 ax.annotate("{:.2f}".format(pt["c_mean"]), (pt["aspect_ratio"], pt["friction"]),
                             textcoords="offset points", xytext=(5, 5), fontsize=7)
+        # The same axes on every panel, so a partial grid shows what is missing.
+        ax.set_xlim(0, 1.05 * max(pt["aspect_ratio"] for pt in points) + 1)
+        ax.set_ylim(-0.05, 1.08 * max(pt["friction"] for pt in points) + 0.05)
         ax.set_xlabel("aspect ratio AR")
         ax.set_ylabel("friction coefficient μ")
         ax.set_title("({}) p_con = {:g} kPa".format(letter, pressure / 1e3))
         ax.legend(fontsize=8, loc="best")
     fig.suptitle("Fig 3: regime (marker), mean power-law exponent c (label)", fontsize=11)
-    sf.save(fig, a.output or sf.default_output(a.inputs, "fig3"))
+    output = a.output or sf.default_output(a.inputs, "fig3")
+    sf.save(fig, output)
+    write_points(points, sf.output_stem(output) + ".csv")
     return 0
+
+
+def write_points(points, path):
+    columns = ["confining_pressure", "aspect_ratio", "friction", "replicas", "c_mean",
+               "c_sd", "regime"]
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for pt in sorted(points, key=lambda q: (q["pressure"], q["aspect_ratio"], q["friction"])):
+            w.writerow(["{:g}".format(pt["pressure"]), "{:g}".format(pt["aspect_ratio"]),
+                        "{:g}".format(pt["friction"]), pt.get("replicas", ""),
+                        "{:.3f}".format(pt["c_mean"]),
+                        "{:.3f}".format(pt.get("c_sd", float("nan"))), pt["regime"]])
+    print(path)
 
 
 if __name__ == "__main__":

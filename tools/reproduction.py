@@ -8,7 +8,9 @@ Writes into STUDY_DIR:
 - summary.csv and phase_diagram.csv, as `fiberdem sweep` wrote them;
 - curves/<case>.csv for every completed case: strain, (sigma_y - p)/p, solid fraction and
   coordination averaged over bins 0.005 of strain wide, centred on multiples of 0.005;
-- windows.csv: one row per completed case with the power-law exponent c over several
+- windows.csv: one row per completed case with its parameters (aspect ratio, friction,
+  confining pressure, Young's modulus, seed: from the file's /config, so a study's fixed
+  values are there too), the power-law exponent c over several
   strain windows (fitted by `fiberdem analyze`, the one implementation of the fit), the
   onset of hardening (below), beta_b at every bond-force sample, the prepared state and the
   run's cost.
@@ -42,6 +44,7 @@ import fiberdem_python  # noqa: E402
 fiberdem_python.ensure_modules()
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
+import sweep_figures as sf  # noqa: E402
 
 BIN = 0.005
 # (label, fit window): the analysis default [0.1, end], the earlier default [0.05, 0.3],
@@ -53,6 +56,10 @@ WINDOWS = [("c_0.1_0.5", 0.1, 0.5), ("c_0.05_0.3", 0.05, 0.3), ("c_0.05_0.5", 0.
 # ONSET_STEP, each window ONSET_HALF_WIDTH either side (the first is [0.1, 0.2], past the
 # initial rise, as the analysis default's fit).
 ONSET_FIRST, ONSET_STEP, ONSET_HALF_WIDTH = 0.15, 0.01, 0.05
+# Columns of windows.csv that place a case in the paper's figures, whatever the study varied.
+PARAMETERS = [("aspect_ratio", "fibers", "aspect_ratio"), ("friction", "contact", "friction"),
+              ("confining_pressure", "triaxial", "confining_pressure"),
+              ("youngs_modulus", "material", "youngs_modulus")]
 
 
 def default_binary():
@@ -105,6 +112,16 @@ def hardening_onset(local_c, final_strain):
         k += 1
 
 
+def parameters(f):
+    """The physical parameters of a result (its /config after --set) that locate it in the
+    paper's figures: a study's fixed values are not columns of its summary.csv."""
+    tree = sf.read_config(f.attrs["config"])
+    row = {column: "{:g}".format(sf.config_number(tree, section, key))
+           for column, section, key in PARAMETERS}
+    row["seed"] = str(tree.get("seed", ""))
+    return row
+
+
 def export(sweep_dir, study_dir, binary):
     os.makedirs(os.path.join(study_dir, "curves"), exist_ok=True)
     for name in ("summary.csv", "phase_diagram.csv"):
@@ -131,6 +148,7 @@ def export(sweep_dir, study_dir, binary):
                 betas = a["beta_b_by_sample"][:]
                 beta_strains = a["bond_force_sample_strains"][:]
                 row = {"case": case["case"]}
+                row.update(parameters(f))
                 row.update({k: "{:.4f}".format(v) for k, v in cs.items()})
                 at_onset = [r for r in curve if onset is not None and abs(r[0] - onset) < 0.5 * BIN]
                 row.update({

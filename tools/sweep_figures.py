@@ -42,7 +42,8 @@ REGIME_STYLE = {
 }
 
 
-def _config(text):
+def read_config(text):
+    """The experiment tree of a result file's /config text (the values after --set)."""
     if yaml is not None:
         try:
             tree = yaml.safe_load(text)
@@ -62,7 +63,7 @@ def _config(text):
     return tree
 
 
-def _number(tree, section, key, default=float("nan")):
+def config_number(tree, section, key, default=float("nan")):
     try:
         return float(tree[section][key])
     except (KeyError, TypeError, ValueError):
@@ -85,10 +86,10 @@ class Case:
         self.path = path
         self.name = os.path.splitext(os.path.basename(path))[0]
         with h5py.File(path, "r") as f:
-            tree = _config(f.attrs["config"])
-            self.aspect_ratio = _number(tree, "fibers", "aspect_ratio")
-            self.friction = _number(tree, "contact", "friction")
-            self.pressure = _number(tree, "triaxial", "confining_pressure")
+            tree = read_config(f.attrs["config"])
+            self.aspect_ratio = config_number(tree, "fibers", "aspect_ratio")
+            self.friction = config_number(tree, "contact", "friction")
+            self.pressure = config_number(tree, "triaxial", "confining_pressure")
             self.seed = tree.get("seed", "")
             self.triaxial = "timeseries/stress_axial" in f
             ts = f["timeseries"] if "timeseries" in f else {}
@@ -169,9 +170,14 @@ def pooled_pdf(cases, bins=40):
     return centres[keep], density[keep]
 
 
+def output_stem(output):
+    """OUTPUT without a .png or .svg extension: the prefix of a figure's files."""
+    return os.path.splitext(output)[0] if output.endswith((".png", ".svg")) else output
+
+
 def save(fig, output):
     """Writes OUTPUT.png and OUTPUT.svg (output given with or without an extension)."""
-    stem = os.path.splitext(output)[0] if output.endswith((".png", ".svg")) else output
+    stem = output_stem(output)
     os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
     fig.tight_layout()
     fig.savefig(stem + ".png", dpi=130)

@@ -1,12 +1,15 @@
 """A tiny sweep through the real binary, then every figure script on its folder: the
 tables are readable with the csv module, /analysis reads through h5py as documented, and
 each of Fig 1-4 is written as PNG and SVG; then the committable export of the sweep
-(tools/reproduction.py export), its Markdown table and a curve comparison drawn from it.
+(tools/reproduction.py export), its Markdown table, Figure 3 pooled from exported studies
+and a curve comparison drawn from the export.
 
 usage (ctest does this): test_sweep_figures.py FIBERDEM_BINARY SOURCE_DIR
 """
 import csv
+import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -87,6 +90,31 @@ def main():
         check(table.returncode == 0 and len(lines) == 2 + 2 and all(line.startswith("|") for line in lines),
               "reproduction.py table: a header, a rule and the 2 cases of friction 1.4: {}".format(
                   table.stdout + table.stderr[-1500:]))
+        with open(os.path.join(study, "windows.csv"), newline="") as f:
+            windows = {w["case"]: w for w in csv.DictReader(f)}
+        check(all(float(windows[r["case"]]["aspect_ratio"]) == float(r["fibers.aspect_ratio"])
+                  and float(windows[r["case"]]["friction"]) == float(r["contact.friction"])
+                  and float(windows[r["case"]]["confining_pressure"]) == 1.0e4 for r in rows),
+              "windows.csv holds each case's parameters, the study's fixed ones too")
+        # Figure 3 from exported studies: a case found in two studies (a shared case) is two
+        # replicas of one point, so two copies of the study give 4 points of 2 replicas.
+        twin = os.path.join(tmp, "study_twin")
+        shutil.copytree(study, twin)
+        prefix = os.path.join(tmp, "fig3_studies")
+        plot = subprocess.run([sys.executable, os.path.join(source, "tools", "plot_fig3.py"),
+                               study, twin, "-o", prefix], capture_output=True, text=True)
+        check(plot.returncode == 0, "plot_fig3 on studies exit {}: {}".format(
+            plot.returncode, plot.stderr[-1500:]))
+        with open(prefix + ".csv", newline="") as f:
+            pooled = list(csv.DictReader(f))
+        c_of = {(float(r["fibers.aspect_ratio"]), float(r["contact.friction"])):
+                float(r["power_law_c"]) for r in rows}
+        # c is undefined (nan) where the run ends before the fit window: nan then.
+        same = lambda a, b: abs(a - b) < 1e-3 or (math.isnan(a) and math.isnan(b))  # noqa: E731
+        check(len(pooled) == 4 and all(p["replicas"] == "2" for p in pooled)
+              and all(same(float(p["c_mean"]), c_of[(float(p["aspect_ratio"]), float(p["friction"]))])
+                      for p in pooled),
+              "plot_fig3 pools the studies' replicas: {}".format(pooled))
         curves = sorted(os.listdir(os.path.join(study, "curves")))
         check(len(curves) == 4, "4 exported curves, got {}".format(curves))
         prefix = os.path.join(tmp, "compare")
