@@ -1,7 +1,9 @@
 #include "boundary/triaxial_box.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "contact/laws/tsuji_damping.h"
 
@@ -109,6 +111,20 @@ void TriaxialBox::update_velocities(const ServoParams& servo, double dt) {
       }
     }
     wl.velocity = -outward * wl.plane.normal;
+  }
+  // Opposite servo walls learn one integral, the mean of their two (triaxial_box.h): the
+  // difference of their outward integrals is a drift of the box along the axis.
+  constexpr std::array<std::pair<BoxWall, BoxWall>, 3> kOpposite{
+      {{BoxWall::bottom, BoxWall::top},
+       {BoxWall::x_min, BoxWall::x_max},
+       {BoxWall::y_min, BoxWall::y_max}}};
+  for (const auto& [a, b] : kOpposite) {
+    const int i = static_cast<int>(a), j = static_cast<int>(b);
+    if (control_[i] != WallControl::servo || control_[j] != WallControl::servo) continue;
+    if (!(walls_[i].normal_stiffness > 0.0) || !(walls_[j].normal_stiffness > 0.0)) continue;
+    const double shared = 0.5 * (integral_[i] + integral_[j]);
+    integral_[i] = shared;
+    integral_[j] = shared;
   }
 }
 

@@ -29,6 +29,15 @@
 // loop time constants (default 50: slow against the loop, so it adds no oscillation) and the
 // error averages to zero. The integral is reset while a wall has no contact (it then moves in
 // at u_max) and is not updated while u is at the cap (no wind-up).
+// Two opposite servo walls (x_min and x_max, y_min and y_max) share one integral, the mean
+// of the two they learn: the integral is for the box's change of size, and the difference
+// of two outward integrals is a rigid drift of the box along the axis, which no wall's
+// stress measures (the sample rides along and only the global damping's push on it, a
+// few 1e-4 of the wall force, tells the walls). Learnt by separate integrals such a drift
+// persists for the integral's time over the small factor kappa G M (kappa the integral's
+// rate, M the sample's mass), ~1 s: a sample carried sideways at mm/s after the
+// confinement, its kinetic energy in the rest criterion. Shared, the integral cannot hold
+// a drift, and the proportional part alone, which only damps it, lets it stop.
 // C_c is not summed by the wall pass; it is estimated from K_c: a wall contact of stiffness
 // S on an element of mass m has c = c_d sqrt(S m), c_d = 2 sqrt(5/6) |beta| (Tsuji), so for
 // n contacts of one element mass sum c = c_d sqrt(m) sum sqrt(S) <= c_d sqrt(n m K_c)

@@ -281,3 +281,65 @@ TEST_CASE("triaxial servo: without contact a wall closes in at the speed cap",
   box.update_velocities(servo, 1e-6);
   CHECK(box.wall(BoxWall::top).velocity.z() == Approx(-0.01));  // down at the set speed
 }
+
+TEST_CASE("triaxial servo: opposite walls cannot carry the sample sideways at rest",
+          "[boundary][triaxial][servo]") {
+  // A rigid sample of mass M between x_min and x_max, pressed on each by a linear backing
+  // of stiffness K with Tsuji-like damping C (the plant above, on both sides), under the
+  // global damping gamma of the preparation, in force balance at p. At the start the
+  // sample and both walls drift along +x at V0, as the walls' integrals had learnt it
+  // (x_min's outward integral -V0, x_max's +V0). Nothing holds the drift but gamma and the
+  // walls, so the sample's speed must fall at least as fast as under gamma alone,
+  // V0 exp(-gamma t). With one integral per wall the drift stayed stored in the integrals:
+  // it decays at kappa G gamma M/2 / (1 + kappa G M/2) = 1.9 /s with these numbers
+  // (kappa = alpha K dt/((K dt + C) n_I dt) = 94 /s, G = 0.029 (m/s)/N), 83 % of V0 left
+  // at t = 0.1 s instead of 13.5 %.
+  const double dt = 8.6e-6, m = 1.1e-4, mass = 0.02, gamma = 20.0, v0 = 4e-3;
+  ServoParams servo;
+  servo.pressure = 1e4;  // pA = 4 N on the 0.02 m square walls
+  servo.max_speed = 0.05;
+  servo.damping_factor = servo_damping_factor(0.5);
+  servo.element_mass = m;
+  servo.gain = 0.5;
+  servo.integral_steps = 50.0;
+  const double k = 2e5;
+  const int contacts = 20;
+  const double c = servo.damping_factor * std::sqrt(contacts * m * k);
+
+  std::vector<Wall> walls = make_box_walls(Vec3::Zero(), Vec3::Constant(0.02));
+  TriaxialBox box(walls);
+  for (BoxWall w : {BoxWall::top, BoxWall::y_min, BoxWall::y_max})
+    box.set_control(w, WallControl::fixed);
+  box.set_integral_speed(BoxWall::x_min, -v0);
+  box.set_integral_speed(BoxWall::x_max, v0);
+  const double target = servo.pressure * box.area(BoxWall::x_min);
+  double overlap_min = target / k, overlap_max = target / k;  // at p
+  double v = v0;
+  Wall& lo = box.wall(BoxWall::x_min);
+  Wall& hi = box.wall(BoxWall::x_max);
+  double f_lo = target, f_hi = target;
+  const int steps = 11628;  // 0.1 s
+  for (int n = 0; n < steps; ++n) {
+    for (Wall* w : {&lo, &hi}) {
+      w->normal_stiffness = k;
+      w->contacts = contacts;
+    }
+    lo.force = -f_lo * lo.plane.normal;
+    hi.force = -f_hi * hi.plane.normal;
+    box.update_velocities(servo, dt);
+    move_walls(walls, dt);
+    const double v_lo = lo.velocity.x(), v_hi = hi.velocity.x();
+    overlap_min += (v_lo - v) * dt;
+    overlap_max += (v - v_hi) * dt;
+    f_lo = std::max(0.0, k * overlap_min + c * (v_lo - v));
+    f_hi = std::max(0.0, k * overlap_max + c * (v - v_hi));
+    v += ((f_lo - f_hi) / mass - gamma * v) * dt;
+  }
+  const double t = steps * dt;
+  CHECK(std::abs(v) < v0 * std::exp(-gamma * t));
+  // The box keeps its size and the walls their stress: the integral still serves the change
+  // of size (tested above with one wall).
+  CHECK(std::abs(f_lo - target) < 1e-6 * target);
+  CHECK(std::abs(f_hi - target) < 1e-6 * target);
+  CHECK(box.integral_speed(BoxWall::x_min) == box.integral_speed(BoxWall::x_max));
+}
