@@ -290,10 +290,10 @@ TEST_CASE("triaxial servo: opposite walls cannot carry the sample sideways at re
   // sample and both walls drift along +x at V0, as the walls' integrals had learnt it
   // (x_min's outward integral -V0, x_max's +V0). Nothing holds the drift but gamma and the
   // walls, so the sample's speed must fall at least as fast as under gamma alone,
-  // V0 exp(-gamma t). With one integral per wall the drift stayed stored in the integrals:
-  // it decays at kappa G gamma M/2 / (1 + kappa G M/2) = 1.9 /s with these numbers
-  // (kappa = alpha K dt/((K dt + C) n_I dt) = 94 /s, G = 0.029 (m/s)/N), 83 % of V0 left
-  // at t = 0.1 s instead of 13.5 %.
+  // V0 exp(-gamma t). Were each wall to keep an integral of its own, the drift would stay
+  // stored in them and decay at about kappa G gamma M/2 / (1 + kappa G M/2) = 1.8 /s with these
+  // numbers (kappa = alpha K dt/((K dt + C) n_I dt) = 200 /s, G = 0.050 (m/s)/N): 86 % of V0 left
+  // at t = 0.1 s instead of at most 13.5 %.
   const double dt = 8.6e-6, m = 1.1e-4, mass = 0.02, gamma = 20.0, v0 = 4e-3;
   ServoParams servo;
   servo.pressure = 1e4;  // pA = 4 N on the 0.02 m square walls
