@@ -57,28 +57,40 @@ inline Vec3 any_perpendicular(const Vec3& n) {
 /// The parts of K that do not depend on the cap weights (the normal, the axes, the radii):
 /// set up once per contact, evaluated at the cap weights of x0 and, when they differ, of the
 /// contact point (relative_curvature below, the same arithmetic in the same order).
+///
+/// No tangent basis is needed: M = c_i p_i p_i^T + c_j p_j p_j^T (below) acts on the plane
+/// spanned by p_i and p_j, where in coefficients (alpha, beta) of alpha p_i + beta p_j it is
+/// the 2x2 matrix [[A, c_i P_ij], [c_j P_ij, B]], A = c_i P_ii, B = c_j P_jj, with the Gram
+/// entries P_ii = |p_i|^2 = 1 - (axis_i.n)^2, P_jj, P_ij = p_i.p_j = axis_i.axis_j - (axis_i.n)
+/// (axis_j.n). Its trace is A + B, its determinant c_i c_j (P_ii P_jj - P_ij^2) = c_i c_j
+/// ((axis_i x axis_j).n)^2, and the gap of its eigenvalues is
+///   spread = sqrt((A + B)^2 - 4 det) = sqrt((A - B)^2 + 4 c_i c_j P_ij^2),
+/// a sum of squares (no cancellation near isotropy, where A = B and P_ij = 0). The eigenvector
+/// of the larger eigenvalue mu = (A + B + spread)/2 is, from either row of the matrix,
+/// (c_i P_ij) p_i + (mu - A) p_j or (mu - B) p_i + (c_j P_ij) p_j.
 struct CurvatureFrame {
   double k_i = 0.0, k_j = 0.0, k_sum = 0.0;
-  double a_i = 0.0, a_j = 0.0;                        // axis.n
-  double pi1 = 0.0, pi2 = 0.0, pj1 = 0.0, pj2 = 0.0;  // axis projections on e1, e2
-  double cross_n = 0.0;                               // (axis_i x axis_j).n
-  Vec3 e1 = Vec3::UnitX(), e2 = Vec3::UnitY();        // tangent basis
+  double a_i = 0.0, a_j = 0.0;                  // axis.n
+  double p_ii = 0.0, p_jj = 0.0, p_ij = 0.0;    // Gram entries of p_i, p_j
+  double cross_n = 0.0;                         // (axis_i x axis_j).n
+  Vec3 p_i = Vec3::Zero(), p_j = Vec3::Zero();  // the axes projected on the tangent plane
+  Vec3 normal = Vec3::UnitZ();
 
-  CurvatureFrame(const Vec3& normal, const Vec3& axis_i, double radius_i, const Vec3& axis_j,
-                 double radius_j) {
+  /// axis_cross = axis_i x axis_j.
+  CurvatureFrame(const Vec3& n, const Vec3& axis_i, double radius_i, const Vec3& axis_j,
+                 double radius_j, const Vec3& axis_cross)
+      : normal(n) {
     k_i = 1.0 / radius_i;
     k_j = 1.0 / radius_j;
     k_sum = k_i + k_j;
     a_i = axis_i.dot(normal);
     a_j = axis_j.dot(normal);
-    const Vec3 p_i = axis_i - a_i * normal, p_j = axis_j - a_j * normal;
-    e1 = any_perpendicular(normal);
-    e2 = normal.cross(e1);
-    pi1 = p_i.dot(e1);
-    pi2 = p_i.dot(e2);
-    pj1 = p_j.dot(e1);
-    pj2 = p_j.dot(e2);
-    cross_n = axis_i.cross(axis_j).dot(normal);
+    p_i = axis_i - a_i * normal;
+    p_j = axis_j - a_j * normal;
+    p_ii = (1.0 - a_i) * (1.0 + a_i);
+    p_jj = (1.0 - a_j) * (1.0 + a_j);
+    p_ij = axis_i.dot(axis_j) - a_i * a_j;
+    cross_n = axis_cross.dot(normal);
   }
 
   /// K at cap weights w_i, w_j; with_direction = false leaves major_direction at its
@@ -86,10 +98,8 @@ struct CurvatureFrame {
   RelativeCurvature at(double cap_weight_i, double cap_weight_j, bool with_direction = true) const {
     // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
     const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
-    const double m11 = c_i * pi1 * pi1 + c_j * pj1 * pj1;
-    const double m22 = c_i * pi2 * pi2 + c_j * pj2 * pj2;
-    const double m12 = c_i * pi1 * pi2 + c_j * pj1 * pj2;
-    const double spread = std::sqrt((m11 - m22) * (m11 - m22) + 4.0 * m12 * m12);
+    const double a = c_i * p_ii, b = c_j * p_jj;
+    const double spread = std::sqrt((a - b) * (a - b) + 4.0 * c_i * c_j * p_ij * p_ij);
 
     // det K = k_sum (k_sum - tr M) + det M, with k_sum - tr M = sum(w k + c (axis.n)^2) and
     // det M = c_i c_j ((axis_i x axis_j).n)^2: every term >= 0, no cancellation.
@@ -98,20 +108,20 @@ struct CurvatureFrame {
     const double det = k_sum * trace_gap + c_i * c_j * cross_n * cross_n;
 
     RelativeCurvature k;
-    k.max = k_sum - 0.5 * (m11 + m22 - spread);   // >= k_sum/2 > 0
+    k.max = k_sum - 0.5 * (a + b - spread);       // >= k_sum/2 > 0
     k.min = std::clamp(det / k.max, 0.0, k.max);  // round-off can push it past max at q = 1
     if (!with_direction) return k;
-    // Eigenvector of M's largest eigenvalue mu = (m11 + m22 + spread)/2: (m12, mu - m11) or
-    // (mu - m22, m12), whichever is longer (the other can vanish). M ~ 0 or isotropic
-    // (every direction is principal): e1, by the fixed rule of any_perpendicular.
-    const double mu = 0.5 * (m11 + m22 + spread);
-    const double x1 = m12, y1 = mu - m11, x2 = mu - m22, y2 = m12;
-    const double n1 = x1 * x1 + y1 * y1, n2 = x2 * x2 + y2 * y2;
+    // Of the two eigenvector forms (see above) the longer (the other can vanish); M ~ 0 or
+    // isotropic (every direction is principal): any_perpendicular(n), by its fixed rule.
+    const double mu = 0.5 * (a + b + spread);
+    const double x1 = c_i * p_ij, y1 = mu - a, x2 = mu - b, y2 = c_j * p_ij;
+    const double n1 = x1 * x1 * p_ii + 2.0 * x1 * y1 * p_ij + y1 * y1 * p_jj;
+    const double n2 = x2 * x2 * p_ii + 2.0 * x2 * y2 * p_ij + y2 * y2 * p_jj;
     if (std::max(n1, n2) > 1e-30 * k_sum * k_sum) {
-      k.major_direction = n1 >= n2 ? Vec3((x1 * e1 + y1 * e2) / std::sqrt(n1))
-                                   : Vec3((x2 * e1 + y2 * e2) / std::sqrt(n2));
+      k.major_direction = n1 >= n2 ? Vec3((x1 * p_i + y1 * p_j) / std::sqrt(n1))
+                                   : Vec3((x2 * p_i + y2 * p_j) / std::sqrt(n2));
     } else {
-      k.major_direction = e1;
+      k.major_direction = any_perpendicular(normal);
     }
     return k;
   }
@@ -123,7 +133,8 @@ struct CurvatureFrame {
 inline RelativeCurvature relative_curvature(const Vec3& normal, const Vec3& axis_i, double radius_i,
                                             double cap_weight_i, const Vec3& axis_j,
                                             double radius_j, double cap_weight_j) {
-  return CurvatureFrame(normal, axis_i, radius_i, axis_j, radius_j).at(cap_weight_i, cap_weight_j);
+  return CurvatureFrame(normal, axis_i, radius_i, axis_j, radius_j, axis_i.cross(axis_j))
+      .at(cap_weight_i, cap_weight_j);
 }
 
 }  // namespace fiberdem

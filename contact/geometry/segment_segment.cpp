@@ -28,6 +28,11 @@ using detail::kIsotropyBlend;
 // (anisotropy / kIsotropyBlend) is taken as zero and the chord is not searched.
 using detail::kNegligibleAnisotropy;
 
+// sin^2 above which touching_geometry first tests the distance of the axis lines, and the
+// relative margin of that test on the squared distance (see there).
+constexpr double kLineTestSin2 = 1e-8;
+constexpr double kLineTestMargin = 1.0 + 1e-6;
+
 // Nodes and weights of 4-point Gauss-Legendre on [-1, 1] (exact to degree 7).
 constexpr double kGaussNodes[2] = {0.3399810435848563, 0.8611363115940526};
 constexpr double kGaussWeights[2] = {0.6521451548625461, 0.3478548451374538};
@@ -69,44 +74,6 @@ AxisPoints closest_on_axes(const Capsule& a, const Capsule& b, const Vec3& axis_
 
 using detail::normal_of_meeting_axes;
 
-// lambda > 0 where a depth function g along one direction of the chord reaches 0, by Newton's
-// method kept inside a bracket [inside_bound, outside] (g(inside_bound) > 0 > g(outside)).
-// g is concave with g(0) = delta > 0 (a distance to a convex set is convex). Started outside
-// the interval (g < 0), Newton on a concave function approaches the root monotonically from
-// outside; started inside, its first step lands outside; bisection covers the flat parts
-// (parallel overlap). It stops when a step is below tolerance, or when a Newton step from
-// outside is so small that the next one would be: the error after a step of size s from
-// lambda is at most max|g''| / (2 |g'(lambda)|) s^2, with |g''| <= 1/rho_a + 1/rho_b <=
-// 2/rho_min (each distance along the chord is at least rho = r - delta/2 from its axis, whose
-// curvature it bounds) and |g'(lambda)| >= delta/lambda outside the root (g concave, g(0) =
-// delta), so at most lambda s^2 / (rho_min delta): below tolerance / 10 when lambda s^2 <=
-// quadratic_stop = tolerance rho_min delta / 10. This saves the evaluation that only
-// confirms convergence. evaluate(lambda, g, slope): g and its derivative along the direction.
-template <class Depth>
-double chord_end(const Depth& evaluate, double inside_bound, double guess, double outside,
-                 double tolerance, double quadratic_stop) {
-  double outside_bound = outside;
-  double lambda = std::min(guess, outside);
-  for (int iteration = 0; iteration < 80; ++iteration) {
-    double g, slope;
-    evaluate(lambda, g, slope);
-    if (g == 0.0) break;
-    if (g > 0.0) {
-      inside_bound = lambda;
-    } else {
-      outside_bound = lambda;
-    }
-    double next = slope < 0.0 ? lambda - g / slope : -1.0;
-    const bool newton = next >= inside_bound && next <= outside_bound;
-    if (!newton) next = 0.5 * (inside_bound + outside_bound);
-    const double step = std::abs(next - lambda);
-    const bool converging = newton && g < 0.0 && step * step * lambda <= quadratic_stop;
-    lambda = next;
-    if (step <= tolerance || outside_bound - inside_bound <= tolerance || converging) break;
-  }
-  return lambda;
-}
-
 // Integral of max(0, depth) over [lo, hi] and its first moment, by 4-point Gauss-Legendre,
 // added to integral and moment (depth analytic on the piece).
 template <class Depth>
@@ -129,6 +96,70 @@ struct Chord {
   double integral = 0.0;                 // integral of the depth along it, m^2
   double centre = 0.0;                   // its depth-weighted centre, m from x0
 };
+
+// A quadratic in lambda: a squared distance along the chord on one piece (ChordAxis::piece).
+struct Quadratic {
+  double c0 = 0.0, c1 = 0.0, c2 = 0.0;
+  double at(double lambda) const { return c0 + lambda * (c1 + lambda * c2); }
+  Quadratic flipped() const { return {c0, -c1, c2}; }  // in -lambda
+};
+
+// The depth sum on one piece, R - sqrt(A) - sqrt(B) (A, B: the squared distances there).
+struct PieceDepth {
+  Quadratic a, b;
+  double radius_sum = 0.0;
+  double operator()(double lambda) const {
+    return radius_sum - std::sqrt(std::max(0.0, a.at(lambda))) -
+           std::sqrt(std::max(0.0, b.at(lambda)));
+  }
+};
+
+// The chord end on a piece: the larger root lambda* of g = R - sqrt(A) - sqrt(B), from a
+// lambda_0 below it with g(lambda_0) > 0 (the start of the piece). A and B are squared
+// distances to a line or a point for every lambda (not only on the piece), so sqrt(A) and
+// sqrt(B) are convex and g is concave: lambda* is the upper end of {g > 0}. Each step solves a
+// quadratic in closed form:
+// - for any u, v > 0, sqrt(A) <= (A + u^2)/(2u) (AM-GM, equal at A = u^2), so g >= g_lin =
+//   R - (A + u^2)/(2u) - (B + v^2)/(2v), a concave quadratic whose larger root is therefore
+//   at most lambda*;
+// - at the root u + v = R and u - v = (A - B)/R, so the step takes u + v = R and u - v = s =
+//   (A - B)/R at the current lambda_k; then g_lin = 0 is P(lambda) = v A + u B - R u v = 0
+//   (P = -2 u v g_lin), and at the root g_lin(lambda*) = -(s* - s)^2 R/(8 u v): the next
+//   iterate's error is second order in s* - s = (D(lambda*) - D(lambda_k))/R, D = A - B
+//   (D' ~ lambda), that is (lambda* - lambda_k)^2 times ~ (D'/R)^2/(2|g'|), smaller than
+//   Newton's constant g''/(2|g'|) by ~ (lambda/R)^2 (the chord is short against the radii);
+// - g_lin(lambda_k) = g(lambda_k) - O(g(lambda_k)^2 / rho) > 0 while g <= delta is small
+//   against the distances (rho = r - delta/2), so the larger root is in (lambda_k, lambda*]:
+//   the iterates rise monotonically to lambda*, the exact fixed point (there u, v are the
+//   square roots themselves).
+// It stops when the next iterate's error is bounded below tolerance: from the two facts above,
+// lambda* - lambda_{k+1} <= |g_lin(lambda*)| / |g_lin'(lambda_{k+1})| = (s* - s)^2 R / (4 q) (g_lin
+// concave; q = sqrt of the discriminant, |P'| at the root), and with D'' = 2 (a.c2 - b.c2) in
+// [-2, 2] and the error below the step Delta (quadratic convergence), |s* - s| <= (|D'| +
+// 2 Delta) 2 Delta / R, so the error is at most (|D'| + 2 Delta)^2 Delta^2 / (R q), D' at
+// lambda_{k+1}. This saves the step that would only confirm convergence: from the start of a
+// piece two or three steps reach 1e-12 of the radii at the overlaps of a packing (delta ~
+// 1e-3 r, chord ~ 0.05 r). The larger root of c2 x^2 + c1 x + c0 (c2 >= 0) is taken in the
+// form without cancellation for either sign of c1.
+double piece_root(const Quadratic& a, const Quadratic& b, double radius_sum, double lambda,
+                  double tolerance) {
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double s = (a.at(lambda) - b.at(lambda)) / radius_sum;
+    const double u = 0.5 * (radius_sum + s), v = 0.5 * (radius_sum - s);
+    if (!(u > 0.0 && v > 0.0)) break;  // |s| < R inside the chord (|u - v| < u + v)
+    const double c2 = v * a.c2 + u * b.c2, c1 = v * a.c1 + u * b.c1;
+    const double c0 = v * a.c0 + u * b.c0 - radius_sum * u * v;
+    const double q = std::sqrt(std::max(0.0, c1 * c1 - 4.0 * c2 * c0));
+    const double next = c1 > 0.0 ? -2.0 * c0 / (c1 + q) : (q - c1) / (2.0 * c2);
+    if (!std::isfinite(next)) break;
+    const double step = std::abs(next - lambda);
+    lambda = next;
+    const double slope_gap = std::abs(a.c1 - b.c1 + 2.0 * (a.c2 - b.c2) * lambda) + 2.0 * step;
+    if (step <= tolerance || slope_gap * slope_gap * step * step <= tolerance * radius_sum * q)
+      break;
+  }
+  return lambda;
+}
 
 // Half length L of the even chord g(lambda) = R - sqrt(rho_a^2 + sigma_a lambda^2) -
 // sqrt(rho_b^2 + sigma_b lambda^2), R = r_a + r_b, rho = r - delta/2, in closed form. With
@@ -185,14 +216,22 @@ struct ChordAxis {
     const double t = z + lambda * along;
     return cap ? (f > 0.0 ? t >= h : t <= -h) : std::abs(t) <= h;
   }
-  // d and its derivative in lambda (0 where d = 0).
-  double distance(double lambda, double& slope) const {
+  // d^2 on the piece of the line that holds lambda (the foot of x0 + lambda m inside the
+  // segment, or beyond one end of it), a quadratic in lambda there (t = z + lambda along):
+  //   inside:     rho^2 + lambda^2 - (t - f)^2
+  //             = rho^2 - e^2 - 2 e along lambda + (1 - along^2) lambda^2,  e = z - f,
+  //   beyond +-h: rho^2 + lambda^2 + (t -+ h)^2 - (t - f)^2
+  //             = rho^2 + (f -+ h)(2 z -+ h - f) + 2 along (f -+ h) lambda + lambda^2
+  // (the distance to the axis line, and to the end point). On x0's piece it is rho^2 +
+  // sigma lambda^2 (z = f on a side, f = +-h on an end sphere).
+  Quadratic piece(double lambda) const {
     const double t = z + lambda * along;
-    const double excess = t - std::clamp(t, -h, h), axial = t - f;
-    const double d =
-        std::sqrt(std::max(0.0, rho2 + lambda * lambda + excess * excess - axial * axial));
-    slope = d > 0.0 ? (lambda + along * (excess - axial)) / d : 0.0;
-    return d;
+    if (t > h || t < -h) {
+      const double end = t > h ? h : -h;
+      return {rho2 + (f - end) * (2.0 * z - end - f), 2.0 * along * (f - end), 1.0};
+    }
+    const double e = z - f;
+    return {rho2 - e * e, -2.0 * e * along, (1.0 - along) * (1.0 + along)};
   }
 };
 
@@ -205,20 +244,19 @@ struct ChordAxis {
 //   is even_chord_reach. When the feet keep their pieces there, that is the chord (the
 //   Hertz patch of a crossing: a sphere, an element across a joint, a single-element sphere
 //   on a cylinder side); its point is x0.
-// - Else, on each side where a foot leaves its piece before the even reach, the chord end is
-//   the bracketed Newton root (chord_end) of g started at the even reach: an end sphere's
-//   foot crossing the end's plane (the partner lies along the element near its end, most
-//   chords near joints) makes g larger beyond (the axis line is nearer than the end point),
-//   so the first step goes out from inside; a side's foot leaving its segment makes g
-//   smaller (the end is farther than the line), so Newton approaches from outside. Without an
-//   even reach (parallel sides: sigma_a + sigma_b ~ 0) the search starts where g <= 0 for
-//   sure.
+// - Else, on each side where a foot leaves its piece before the even reach (an end sphere's
+//   foot crossing the end's plane: the partner lies along the element near its end, most
+//   chords near joints; a side's foot leaving its segment), the line is cut at the points
+//   where a foot crosses a segment end. On each piece both squared distances are quadratics
+//   (ChordAxis::piece); the pieces are walked outwards to the first whose far end is outside,
+//   and the chord end is the root there (piece_root). Without an even reach (parallel sides:
+//   sigma_a + sigma_b ~ 0) the walk starts the same way, at x0.
 // The integral of g and its first moment: the 4-point rule on each piece between the points
 // where a foot on an axis crosses a segment end (g is analytic inside a piece: square roots
 // of quadratics whose curvature scale, ~r, is much longer than the chord across the axes),
 // on each half of an even chord.
 Chord chord_of(const Capsule& a, double u, double z_a, const Capsule& b, double w, double z_b,
-               double overlap, const Vec3& x0, const Vec3& m) {
+               double overlap, const Vec3& m) {
   const double rho_a = a.radius - 0.5 * overlap, rho_b = b.radius - 0.5 * overlap;
   const ChordAxis ca(a, u, z_a, rho_a, m), cb(b, w, z_b, rho_b, m);
   const double radius_sum = a.radius + b.radius;
@@ -237,52 +275,55 @@ Chord chord_of(const Capsule& a, double u, double z_a, const Capsule& b, double 
     gauss_piece(even_depth, 0.0, reach, integral, moment);
     return Chord{reach, reach, 2.0 * integral, 0.0};  // even: twice the half, centred on x0
   }
-  const auto depth = [&](double lambda, double& slope) {
-    double slope_a, slope_b;
-    const double d_a = ca.distance(lambda, slope_a), d_b = cb.distance(lambda, slope_b);
-    slope = -slope_a - slope_b;
-    return radius_sum - d_a - d_b;
-  };
-  // Beyond this distance x0 + lambda m is farther than r from both axes, so g <= 0.
-  const double outside = std::max((x0 - a.centre).norm() + a.half_length + a.radius,
-                                  (x0 - b.centre).norm() + b.half_length + b.radius);
-  // 1e-12 of the radii: far below anything the force can resolve, and a few Newton steps
-  // from any start (quadratic convergence).
-  const double tolerance = 1e-12 * radius_sum;
-  const double quadratic_stop = 0.1 * tolerance * std::min(rho_a, rho_b) * overlap;
-  const auto end = [&](double direction) {
-    const auto along_direction = [&](double lambda, double& g, double& slope) {
-      g = depth(direction * lambda, slope);
-      slope *= direction;
-    };
-    return chord_end(along_direction, 0.0, has_reach ? reach : outside, outside, tolerance,
-                     quadratic_stop);
-  };
-  Chord chord;
-  chord.forward = forward_even ? reach : end(1.0);
-  chord.backward = backward_even ? reach : end(-1.0);
-  std::array<double, 6> cuts{};
+  // The points where a foot crosses a segment end, sorted: the pieces of the line.
+  std::array<double, 4> cuts{};
   int count = 0;
-  cuts[count++] = -chord.backward;
   for (const ChordAxis* c : {&ca, &cb}) {
     if (std::abs(c->along) < 1e-12) continue;  // the chord crosses this axis: one foot only
-    for (const double bound : {-c->h, c->h}) {
-      const double cut = (bound - c->z) / c->along;
-      if (cut > -chord.backward && cut < chord.forward) cuts[count++] = cut;
-    }
+    for (const double bound : {-c->h, c->h})
+      cuts[count++] = (bound - c->z) / c->along;
   }
-  cuts[count++] = chord.forward;
-  for (int i = 1; i < count; ++i) {  // insertion sort of at most 6 values
+  for (int i = 1; i < count; ++i) {  // insertion sort of at most 4 values
     for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j)
       std::swap(cuts[j], cuts[j - 1]);
   }
-  const auto value = [&](double lambda) {
-    double slope;
-    return depth(lambda, slope);
+  const auto piece_at = [&](double lambda) {
+    return PieceDepth{ca.piece(lambda), cb.piece(lambda), radius_sum};
   };
-  double moment = 0.0;
-  for (int piece = 0; piece + 1 < count; ++piece)
-    gauss_piece(value, cuts[piece], cuts[piece + 1], chord.integral, moment);
+  // 1e-12 of the radii: far below anything the force can resolve.
+  const double tolerance = 1e-12 * radius_sum;
+  // The chord end in a direction: the even reach where both feet keep x0's piece up to it;
+  // else the pieces are walked outwards from x0 to the first whose far end is outside (g <= 0,
+  // or the last, unbounded piece), and the end is the root on that piece (piece_root, from the
+  // piece's start, where g > 0).
+  const auto end = [&](double direction, bool even) {
+    if (even) return reach;
+    double lo = 0.0;  // start of the current piece, along direction
+    for (int k = 0; k <= count; ++k) {
+      const bool last = k == count;
+      const double hi = last ? lo : direction * cuts[direction > 0.0 ? k : count - 1 - k];
+      if (hi < lo) continue;  // behind x0
+      const PieceDepth g = piece_at(direction * (last ? lo + radius_sum : 0.5 * (lo + hi)));
+      if (!last && g(direction * hi) > 0.0) {
+        lo = hi;
+        continue;
+      }
+      return direction > 0.0 ? piece_root(g.a, g.b, radius_sum, lo, tolerance)
+                             : piece_root(g.a.flipped(), g.b.flipped(), radius_sum, lo, tolerance);
+    }
+    return lo;  // not reached: the last piece always returns
+  };
+  Chord chord;
+  chord.forward = end(1.0, forward_even);
+  chord.backward = end(-1.0, backward_even);
+  // The 4-point rule on each piece inside the chord.
+  double moment = 0.0, lo = -chord.backward;
+  for (int k = 0; k <= count; ++k) {
+    const double hi = k < count ? std::min(cuts[k], chord.forward) : chord.forward;
+    if (!(hi > lo)) continue;
+    gauss_piece(piece_at(0.5 * (lo + hi)), lo, hi, chord.integral, moment);
+    lo = hi;
+  }
   chord.centre =
       chord.integral > 0.0 ? moment / chord.integral : 0.5 * (chord.forward - chord.backward);
   return chord;
@@ -305,10 +346,10 @@ struct AxisStep {
   double distance, radius_sum;
 };
 
-AxisStep axis_step(const Capsule& a, const Capsule& b) {
+AxisStep axis_step(const Capsule& a, const Capsule& b, const Vec3& axis_cross, double sin2) {
   AxisStep st;
-  st.axis_cross = a.axis.cross(b.axis);
-  st.sin2 = st.axis_cross.squaredNorm();
+  st.axis_cross = axis_cross;
+  st.sin2 = sin2;
   st.ax = closest_on_axes(a, b, st.axis_cross, st.sin2);
   st.p = a.centre + st.ax.u * a.axis;
   const Vec3 q = b.centre + st.ax.w * b.axis;
@@ -318,21 +359,15 @@ AxisStep axis_step(const Capsule& a, const Capsule& b) {
   return st;
 }
 
-// Steps 2-4 from step 1.
-ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step);
-
-// Step 2: the normal from P to Q (or by the fixed rule where the axes meet), overlap and touching.
-ContactGeometry normal_and_overlap(const Capsule& a, const Capsule& b, const Vec3& pq,
-                                   double distance, double radius_sum, const Vec3& axis_cross,
-                                   double sin2) {
-  ContactGeometry g;
-  g.normal = distance > kMeetingFraction * radius_sum
-                 ? Vec3(pq / distance)
-                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
-  g.overlap = radius_sum - distance;
-  g.touching = g.overlap > 0.0;
-  return g;
+AxisStep axis_step(const Capsule& a, const Capsule& b) {
+  const Vec3 axis_cross = a.axis.cross(b.axis);
+  return axis_step(a, b, axis_cross, axis_cross.squaredNorm());
 }
+
+// Steps 2-4 from step 1, written into g: every field when the capsules touch; else the
+// fields of a pair apart (segment_segment), the chord's left as they were.
+void segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step,
+                          ContactGeometry& g);
 
 }  // namespace
 
@@ -366,9 +401,23 @@ AxisParameters closest_axis_parameters(const Capsule& a, const Capsule& b) {
 }
 
 bool touching_geometry_general(const Capsule& a, const Capsule& b, ContactGeometry& out) {
-  const AxisStep step = axis_step(a, b);
+  const Vec3 axis_cross = a.axis.cross(b.axis);
+  const double sin2 = axis_cross.squaredNorm();
+  // The distance of the axis lines, |(c_b - c_a).(d_a x d_b)| / |d_a x d_b|, is at most that
+  // of the segments: lines farther apart than r_a + r_b mean no contact, decided before the
+  // closest points. The line normal's round-off is ~eps/sin(theta) in angle, so the test is
+  // kept to sin^2 > kLineTestSin2 (an error <= 1e-12 |c_b - c_a|) and given a relative margin
+  // kLineTestMargin far above that (|c_b - c_a| below 1e5 (r_a + r_b), the pairs of any
+  // neighbour list): a pair it rejects is apart by more than round-off, so the decision and
+  // the geometry of touching pairs are those of segment_segment.
+  if (sin2 > kLineTestSin2) {
+    const double across = (b.centre - a.centre).dot(axis_cross);
+    const double radius_sum = a.radius + b.radius;
+    if (across * across > kLineTestMargin * radius_sum * radius_sum * sin2) return false;
+  }
+  const AxisStep step = axis_step(a, b, axis_cross, sin2);
   if (!(step.radius_sum - step.distance > 0.0)) return false;
-  out = segment_segment_from(a, b, step);
+  segment_segment_from(a, b, step, out);
   return true;
 }
 
@@ -379,12 +428,15 @@ ContactGeometry segment_segment(const Capsule& a, const Capsule& b) {
 }
 
 ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b) {
-  return segment_segment_from(a, b, axis_step(a, b));
+  ContactGeometry g;
+  segment_segment_from(a, b, axis_step(a, b), g);
+  return g;
 }
 
 namespace {
 
-ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step) {
+void segment_segment_from(const Capsule& a, const Capsule& b, const AxisStep& step,
+                          ContactGeometry& g) {
   const Vec3& axis_cross = step.axis_cross;
   const double sin2 = step.sin2;
   const AxisPoints& ax = step.ax;
@@ -393,7 +445,12 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
   const double distance = step.distance;
   const double radius_sum = step.radius_sum;
 
-  ContactGeometry g = normal_and_overlap(a, b, pq, distance, radius_sum, axis_cross, sin2);
+  // Step 2: the normal from P to Q (or by the fixed rule where the axes meet), the overlap.
+  g.normal = distance > kMeetingFraction * radius_sum
+                 ? Vec3(pq / distance)
+                 : normal_of_meeting_axes(a, b, axis_cross, sin2);
+  g.overlap = radius_sum - distance;
+  g.touching = g.overlap > 0.0;
   g.s = a.half_length > 0.0 ? ax.u / a.half_length : 0.0;
   g.t = b.half_length > 0.0 ? ax.w / b.half_length : 0.0;
   g.pattern = pattern_of(a, ax.u, b, ax.w);
@@ -407,12 +464,12 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     const double w_a = cap_weight(z_a, a.half_length, a.radius);
     const double w_b = cap_weight(z_b, b.half_length, b.radius);
     // The weight-independent part of K, shared by its evaluation at x0 and at the point.
-    const CurvatureFrame frame(g.normal, a.axis, a.radius, b.axis, b.radius);
+    const CurvatureFrame frame(g.normal, a.axis, a.radius, b.axis, b.radius, axis_cross);
     const RelativeCurvature k0 = frame.at(w_a, w_b);
     // One chord, along direction m with curvature k_m there: closed form for a crossing
     // inside both cylinders, else the bracketed search and the piecewise quadrature.
     const auto chord_along = [&](const Vec3& m) {
-      return chord_of(a, ax.u, z_a, b, ax.w, z_b, g.overlap, x0, m);
+      return chord_of(a, ax.u, z_a, b, ax.w, z_b, g.overlap, m);
     };
     const Vec3& major = k0.major_direction;
     // At (or within 1e-12 of) isotropy the chord's weight in the blend below is nil: skip
@@ -445,8 +502,12 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
     }
     g.point = x0 + shift;
 
-    g.cap_weight_i = cap_weight((g.point - a.centre).dot(a.axis), a.half_length, a.radius);
-    g.cap_weight_j = cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius);
+    // A centred chord (every even one) leaves the point at x0, and its weights at x0's.
+    const bool moved = chord.centre != 0.0;
+    g.cap_weight_i =
+        moved ? cap_weight((g.point - a.centre).dot(a.axis), a.half_length, a.radius) : w_a;
+    g.cap_weight_j =
+        moved ? cap_weight((g.point - b.centre).dot(b.axis), b.half_length, b.radius) : w_b;
     const RelativeCurvature k = g.cap_weight_i == w_a && g.cap_weight_j == w_b
                                     ? k0
                                     : frame.at(g.cap_weight_i, g.cap_weight_j, false);
@@ -455,7 +516,6 @@ ContactGeometry segment_segment_from(const Capsule& a, const Capsule& b, const A
   }
   g.lever_i = g.point - a.centre;
   g.lever_j = g.point - b.centre;
-  return g;
 }
 
 }  // namespace

@@ -21,12 +21,13 @@
 //    moves towards the deeper end. As the crossing angle passes through zero (where P jumps
 //    from one end of the overlap to the other) the point moves continuously.
 //    Cost: a chord whose feet on both axes keep their piece (inside a segment, or beyond
-//    the touching end) has its half length in closed form; one that crosses the plane of
-//    a touching end on one side (a partner along an element near its end, as at joints)
-//    has one end in closed form and the other by a few Newton steps of a scalar formula;
-//    both are integrated by the 4-point rule on the pieces between foot crossings. Other
-//    contacts need a bracketed Newton search for each chord end and a piecewise Gauss
-//    quadrature over the distance to both axis segments (a few tens of evaluations).
+//    the touching end) has its half length in closed form; on a side where a foot leaves
+//    its piece (an end sphere's foot crossing the end's plane, as at joints; a side's foot
+//    leaving its segment) the line is cut where feet cross segment ends, both squared
+//    distances are quadratics on each piece, and the end is the root on its piece by a few
+//    quadratics solved in closed form (exact at the root, second order around it). The
+//    depth is integrated by the 4-point rule on each half of an even chord, else on each
+//    piece.
 //    Near an isotropic relative curvature (K_max/K_min < 1.5, where m is ill-defined and
 //    swaps by 90 degrees through isotropy) the chord is blended towards the isotropic
 //    estimate (no shift of the point, parabolic chord of length 2 sqrt(2 delta/K)).

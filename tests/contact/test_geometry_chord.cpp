@@ -336,3 +336,66 @@ TEST_CASE("segment_segment: chords crossing an end plane agree with their defini
   CHECK(worst_length < 1e-9);
   CHECK(worst_ratio < 1.0);
 }
+
+// The chord ends that leave x0's piece (segment_segment.cpp, piece_root: a quadratic solved in
+// closed form per step, stopped by a bound on its error) against the oracle's bisected ends,
+// on pairs whose chord is asymmetric (one end at least off x0's piece: an end sphere's foot
+// crossing its end plane, a side's foot leaving its segment). Draws: the end-plane crossings
+// of the test above, joints (b's end near a's end) and random element-like pairs, overlaps
+// 1e-4 r to 0.2 r. Only clearly anisotropic contacts ((K_max - K_min)/(K_max + K_min) > 0.3 at
+// the point) count: there the chord direction is well conditioned, so the oracle's (from its
+// own diagonalisation) agrees with segment_segment's to round-off, and the chord is not
+// blended. Bound on |l - l_oracle|, per end: the stop of piece_root (error bounded by 1e-12
+// (r_a + r_b)), the oracle's bisection (1e-15 (r_a + r_b)) and the round-off of the root,
+// whose quadratic's constant term cancels to ~delta/R of its terms: ~1e-16 (R/delta) l,
+// taken as 1e-15 (R/delta) l. So 2.2e-12 R + 1e-15 (R/delta) l in all.
+TEST_CASE("segment_segment: chord ends off x0's piece are exact to the stop tolerance",
+          "[contact][segment_segment][chord]") {
+  std::mt19937_64 rng(515);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0), unit(-1.0, 1.0);
+  const double r = 1.2e-3;
+  int samples = 0, drawn = 0;
+  double worst = 0.0;  // of the error over the bound
+  while (samples < 4000 && drawn < 400000) {
+    ++drawn;
+    const int kind = drawn % 3;
+    const double r_b = r * (0.5 + uniform(rng));
+    const double h_a = 1.5 * r, h_b = uniform(rng) < 0.2 ? 0.0 : 2.4 * r * uniform(rng);
+    Capsule a{Vec3::Zero(), random_unit(rng), h_a, r};
+    Capsule b{Vec3::Zero(), random_unit(rng), h_b, r_b};
+    if (kind == 0) {
+      // An end sphere of a against b, x0 just beyond a's end plane, b tilted out of it.
+      const double delta = r * std::pow(10.0, -4.0 + 3.3 * uniform(rng));
+      const double phi = 0.3 * uniform(rng), theta = 0.2 + 1.2 * uniform(rng);
+      const Vec3 n(0.0, std::cos(phi), std::sin(phi));
+      const Vec3 b_axis = std::cos(theta) * Vec3::UnitX() +
+                          std::sin(theta) * Vec3(0.0, std::sin(phi), -std::cos(phi));
+      a.axis = Vec3::UnitZ();
+      b.axis = b_axis;
+      b.centre = Vec3(0.0, 0.0, h_a) + (r + r_b - delta) * n + (uniform(rng) - 0.5) * h_b * b_axis;
+    } else if (kind == 1) {
+      // A joint: b's end near a's end.
+      b.centre = a.centre + h_a * a.axis + h_b * b.axis + 0.5 * r * random_unit(rng) +
+                 (a.radius + b.radius) * 0.9 * random_unit(rng);
+    } else {
+      b.centre = Vec3(unit(rng), unit(rng), unit(rng)) * 3.0 * r;
+    }
+    const ContactGeometry g = segment_segment(a, b);
+    if (!g.touching || g.overlap > 0.2 * r || g.overlap < 1e-4 * r) continue;
+    const double anisotropy =
+        (g.curvature_max - g.curvature_min) / (g.curvature_max + g.curvature_min);
+    if (anisotropy < 0.3) continue;
+    const Vec3 p = axis_point(a, g.s);
+    const Vec3 x0 = p + (a.radius - 0.5 * g.overlap) * g.normal;
+    if ((g.point - x0).norm() < 1e-9 * r) continue;  // symmetric: both ends even
+    const oracle::Chord o = oracle::contact_chord(a, b, p, g.normal, g.overlap);
+    ++samples;
+    const double radius_sum = a.radius + b.radius;
+    const double bound = 2.2e-12 * radius_sum + 1e-15 * (radius_sum / g.overlap) * o.line_length;
+    worst = std::max(worst, std::abs(g.line_length - o.line_length) / bound);
+  }
+  std::printf("chord ends off x0's piece: %d samples, worst error/bound %g\n", samples, worst);
+  INFO(samples << " samples of " << drawn << " draws, worst error/bound " << worst);
+  CHECK(samples == 4000);
+  CHECK(worst < 1.0);
+}
