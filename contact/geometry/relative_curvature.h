@@ -95,7 +95,8 @@ struct CurvatureFrame {
 
   /// K at cap weights w_i, w_j; with_direction = false leaves major_direction at its
   /// default (for the second evaluation, which needs min and max only).
-  RelativeCurvature at(double cap_weight_i, double cap_weight_j, bool with_direction = true) const {
+  [[gnu::always_inline]] RelativeCurvature at(double cap_weight_i, double cap_weight_j,
+                                              bool with_direction = true) const {
     // Curvature removed along each axis: K = k_sum P - M, M = c_i p_i p_i^T + c_j p_j p_j^T.
     const double c_i = (1.0 - cap_weight_i) * k_i, c_j = (1.0 - cap_weight_j) * k_j;
     const double a = c_i * p_ii, b = c_j * p_jj;

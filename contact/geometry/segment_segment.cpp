@@ -143,8 +143,9 @@ struct PieceDepth {
 // form without cancellation for either sign of c1.
 double piece_root(const Quadratic& a, const Quadratic& b, double radius_sum, double lambda,
                   double tolerance) {
+  const Quadratic gap{a.c0 - b.c0, a.c1 - b.c1, a.c2 - b.c2};  // D = A - B
   for (int iteration = 0; iteration < 60; ++iteration) {
-    const double s = (a.at(lambda) - b.at(lambda)) / radius_sum;
+    const double s = gap.at(lambda) / radius_sum;
     const double u = 0.5 * (radius_sum + s), v = 0.5 * (radius_sum - s);
     if (!(u > 0.0 && v > 0.0)) break;  // |s| < R inside the chord (|u - v| < u + v)
     const double c2 = v * a.c2 + u * b.c2, c1 = v * a.c1 + u * b.c1;
@@ -154,7 +155,7 @@ double piece_root(const Quadratic& a, const Quadratic& b, double radius_sum, dou
     if (!std::isfinite(next)) break;
     const double step = std::abs(next - lambda);
     lambda = next;
-    const double slope_gap = std::abs(a.c1 - b.c1 + 2.0 * (a.c2 - b.c2) * lambda) + 2.0 * step;
+    const double slope_gap = std::abs(gap.c1 + 2.0 * gap.c2 * lambda) + 2.0 * step;
     if (step <= tolerance || slope_gap * slope_gap * step * step <= tolerance * radius_sum * q)
       break;
   }
