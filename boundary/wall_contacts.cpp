@@ -3,6 +3,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/memory_bytes.h"
+
 namespace fiberdem {
 
 void WallContacts::reset(std::size_t elements, std::size_t walls) {
@@ -61,10 +63,10 @@ Dissipation WallContacts::dissipated() const {
 }
 
 std::size_t WallContacts::memory_bytes() const {
-  std::size_t bytes =
-      offsets_.capacity() * sizeof(std::uint32_t) + normal_axis_.capacity() * sizeof(int) +
-      (contacts_.capacity() + scratch_.capacity()) * sizeof(WallContact) +
-      buffers_.capacity() * sizeof(Buffer) + counts_.capacity() * sizeof(std::size_t);
+  std::size_t bytes = offsets_.capacity() * sizeof(std::uint32_t) + capacity_bytes(heights_) +
+                      (contacts_.capacity() + scratch_.capacity()) * sizeof(WallContact) +
+                      buffers_.capacity() * sizeof(Buffer) +
+                      counts_.capacity() * sizeof(std::size_t);
   for (const Buffer& b : buffers_)
     bytes += b.contacts.capacity() * sizeof(WallContact);
   return bytes;

@@ -36,6 +36,7 @@
 #include "contact/dissipation.h"
 #include "contact/pair_state.h"
 #include "contact/relative_motion.h"
+#include "contact/touching_results.h"
 #include "core/element_store.h"
 #include "core/parallel.h"
 
@@ -102,9 +103,15 @@ class WallContacts {
 
  private:
   std::size_t walls_ = 0;
-  // Per wall, the coordinate k whose unit vector (or its negative) is the wall's normal, or
-  // -1 for a tilted wall; refreshed at every compute() (walls may be turned between calls).
-  std::vector<int> normal_axis_;
+  // Per wall, how a point's height above it is computed: for an axis-aligned wall, the
+  // coordinate k whose unit vector (sign = +1) or its negative (sign = -1) is the normal and
+  // the plane point's coordinate, height = sign (x_k - offset); axis -1 for a tilted wall
+  // (the dot product). Refreshed at every compute() (walls may be turned between calls).
+  struct HeightRule {
+    int axis = -1;
+    double sign = 0.0, offset = 0.0;
+  };
+  std::vector<HeightRule> heights_;
   std::vector<std::uint32_t> offsets_;  // element e's contacts: [offsets_[e], offsets_[e+1])
   std::vector<WallContact> contacts_;   // sorted by (element, wall, end)
   // New contacts of each thread's chunk; one cache line per header, as each thread
@@ -163,20 +170,23 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<
   // n_k (x_k - p_k), since the other terms of the dot product are (x_j - p_j) * 0 = +-0 and
   // adding a zero changes no nonzero value (a zero height may differ in sign only, which no
   // comparison sees). The same bits as the dot product for the decisions below, at a third of
-  // its cost.
-  normal_axis_.resize(nw);
+  // its cost, from one compact rule per wall.
+  heights_.resize(nw);
   for (std::size_t w = 0; w < nw; ++w) {
-    const Vec3& normal = walls[w].plane.normal;
-    normal_axis_[w] = -1;
+    const Plane& plane = walls[w].plane;
+    heights_[w] = HeightRule{-1, 0.0, 0.0};
     for (int k = 0; k < 3; ++k) {
+      const Vec3& normal = plane.normal;
       if (std::abs(normal[k]) == 1.0 && normal[(k + 1) % 3] == 0.0 && normal[(k + 2) % 3] == 0.0)
-        normal_axis_[w] = k;
+        heights_[w] = HeightRule{k, normal[k], plane.point[k]};
     }
   }
-  const auto height_of = [&](const Vec3& x, std::size_t w) {
-    const Plane& plane = walls[w].plane;
-    const int k = normal_axis_[w];
-    return k >= 0 ? plane.normal[k] * (x[k] - plane.point[k]) : (x - plane.point).dot(plane.normal);
+  const HeightRule* const rules = heights_.data();
+  const Wall* const wall_data = walls.data();
+  const auto height_of = [rules, wall_data](const Vec3& x, std::size_t w) {
+    const HeightRule& h = rules[w];
+    return h.axis >= 0 ? h.sign * (x[h.axis] - h.offset)
+                       : (x - wall_data[w].plane.point).dot(wall_data[w].plane.normal);
   };
 #pragma omp parallel if (parallel_worth(n))
   {
@@ -185,8 +195,45 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<
     const auto [lo, hi] = thread_share(n, me, threads);
     std::vector<WallContact>& out = buffers_[static_cast<std::size_t>(me)].contacts;
     out.clear();
-    ContactGeometry sphere;  // a sphere's wall contact, every field rewritten when touching
-    for (std::ptrdiff_t e = lo; e < hi; ++e) {
+    // The two kernels, one element each, by its kind (the element loop stays in element
+    // order, which the list's CSR needs; in a store of one kind the choice never changes).
+    // A sphere: its one contact per wall (end 0), sphere_plane at the height already known,
+    // damped against the whole mass, no axis.
+    const auto sphere_walls = [&](std::ptrdiff_t e) FIBERDEM_ALWAYS_INLINE {
+      const Vec3& x = s.position[e];
+      const double r = s.radius[e];
+      std::uint32_t old = offsets_[e];
+      const std::uint32_t old_end = offsets_[e + 1];
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      bool touching = false;
+      for (std::size_t w = 0; w < nw; ++w) {
+        const double overlap = r - height_of(x, w);
+        if (!(overlap > 0.0)) continue;
+        const Model& model = models[models.size() == 1 ? 0 : w];
+        while (old < old_end && std::size_t{contacts_[old].wall} < w)
+          ++old;
+        const bool had =
+            old < old_end && std::size_t{contacts_[old].wall} == w && contacts_[old].end == 0;
+        ContactGeometry g;
+        sphere_plane(x, r, overlap, walls[w].plane, g);
+        const RelativeMotion motion = relative_motion(g, s.velocity[e], s.angular_velocity[e],
+                                                      walls[w].velocity, Vec3::Zero());
+        const auto c = model.template force<true>(
+            g, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
+        WallContact& rec = append(out, c, e, w, 0);
+        const Vec3 on_wall = -c.force_on_i;
+        rec.on_wall = {on_wall.x(), on_wall.y(), on_wall.z()};
+        f += c.force_on_i;
+        t += c.torque_on_i;
+        touching = true;
+      }
+      if (touching) {
+        s.force[e] += f;
+        s.torque[e] += t;
+      }
+    };
+    // A capsule: one contact per touching axis end (segment_plane).
+    const auto capsule_walls = [&](std::ptrdiff_t e) FIBERDEM_ALWAYS_INLINE {
       const Capsule c{s.position[e], s.axis[e], s.half_length[e], s.radius[e]};
       Vec3 f = Vec3::Zero(), t = Vec3::Zero();
       // The old contacts of e, sorted by (wall, end); `old` advances with the wall loop.
@@ -194,8 +241,7 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<
       const std::uint32_t old_end = offsets_[e + 1];
       for (std::size_t w = 0; w < nw; ++w) {
         // Centre farther from the plane than the half length plus the radius: neither end
-        // can touch; skip the geometry. (For a sphere, at height = r exactly the geometry
-        // below finds no overlap.)
+        // can touch; skip the geometry.
         const double height = height_of(c.centre, w);
         if (!(height <= c.half_length + c.radius)) continue;
         const Model& model = models[models.size() == 1 ? 0 : w];
@@ -203,26 +249,6 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<
         // near, instead of at every wall.
         while (old < old_end && std::size_t{contacts_[old].wall} < w)
           ++old;
-        if (c.half_length == 0.0) {
-          // A sphere: segment_plane's one end contact, written straight into `sphere`
-          // (touching_sphere_plane: the same bits without the axis), and what the general
-          // path below does for one contact at end 0 (mass share m, the old contact of end
-          // 0 of this wall if any, on_wall = 0 - force).
-          if (!touching_sphere_plane(c.centre, c.radius, walls[w].plane, sphere)) continue;
-          const bool had =
-              old < old_end && std::size_t{contacts_[old].wall} == w && contacts_[old].end == 0;
-          const RelativeMotion motion = relative_motion(
-              sphere, s.velocity[e], s.angular_velocity[e], walls[w].velocity, Vec3::Zero());
-          const auto r = model.template force<true>(
-              sphere, motion, had ? contacts_[old].state : PairState{}, s.mass[e], dt);
-          WallContact& rec = append(out, r, e, w, 0);
-          f += r.force_on_i;
-          t += r.torque_on_i;
-          Vec3 on_wall = Vec3::Zero();
-          on_wall -= r.force_on_i;
-          rec.on_wall = {on_wall.x(), on_wall.y(), on_wall.z()};
-          continue;
-        }
         const PlaneContacts pc = segment_plane(c, walls[w].plane);
         if (pc.count == 0) continue;
         const std::array<double, 2> mass = end_mass_shares(model, pc, s.mass[e]);
@@ -251,6 +277,12 @@ void WallContacts::compute(ElementStore& s, std::vector<Wall>& walls, std::span<
       }
       s.force[e] += f;
       s.torque[e] += t;
+    };
+    for (std::ptrdiff_t e = lo; e < hi; ++e) {
+      if (s.half_length[e] == 0.0)
+        sphere_walls(e);
+      else
+        capsule_walls(e);
     }
     // The list is rebuilt in place from the buffers, once every old contact has been read.
     const std::size_t base = ordered_append(contacts_, out, false, counts_);

@@ -21,12 +21,31 @@ void ContactPass::on_rebuild(const ElementStore& s, const NeighborList& list) {
   swapped_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     swapped_[k] = s.id[list.pairs()[k].i] > s.id[list.pairs()[k].j] ? 1 : 0;
+  classify(s, list);
   results_.reset(n);
   if (tracking_) {
     damped_.resize(n);
     slipped_.resize(n);
   }
   contacts_per_element_.assign(s.size(), 0);
+}
+
+void ContactPass::classify(const ElementStore& s, const NeighborList& list) {
+  const auto& pairs = list.pairs();
+  const auto spheres = [&](std::size_t k) {
+    return s.half_length[pairs[k].i] == 0.0 && s.half_length[pairs[k].j] == 0.0;
+  };
+  const std::size_t n = pairs.size();
+  sphere_slots_ = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    sphere_slots_ += spheres(k) ? 1 : 0;
+  order_.clear();
+  if (sphere_slots_ == 0 || sphere_slots_ == n) return;  // one kind: the slots' own order
+  reserve_with_headroom(order_, n);
+  for (std::size_t k = 0; k < n; ++k)
+    if (spheres(k)) order_.push_back(static_cast<std::uint32_t>(k));
+  for (std::size_t k = 0; k < n; ++k)
+    if (!spheres(k)) order_.push_back(static_cast<std::uint32_t>(k));
 }
 
 // Only with bonded neighbours: without (spheres, single-element rods) there are no joints
@@ -108,8 +127,8 @@ ContactGeometry ContactPass::slot_geometry(const ElementStore& s, const Neighbor
 }
 
 std::size_t ContactPass::memory_bytes() const {
-  return capacity_bytes(swapped_) + results_.index_bytes() + capacity_bytes(contacts_per_element_) +
-         capacity_bytes(damped_) + capacity_bytes(slipped_);
+  return capacity_bytes(swapped_) + capacity_bytes(order_) + results_.index_bytes() +
+         capacity_bytes(contacts_per_element_) + capacity_bytes(damped_) + capacity_bytes(slipped_);
 }
 
 void ContactPass::track_energy(bool on) {

@@ -1,8 +1,11 @@
 // The element-element contact pass, written once for any contact model:
 //   1. geometry and law of every listed pair, with its history, in one loop (parallel over
-//      slots): a touching slot keeps its force, contact point, normal force and where its
-//      closest points sit (at a joint end or not), nothing else -- the geometry itself is
-//      not stored (it is 200 bytes a slot, more than all the rest). These results are
+//      slots) with one kernel per pair kind: at every rebuild the slots are classified as
+//      sphere-sphere (the sphere kernel, contact/geometry/sphere_sphere.h) or other (the
+//      general capsule geometry), and each kernel runs over its own contiguous run of
+//      slots, the sphere-sphere ones first. A touching slot keeps its force, contact point, normal
+//      force and where its closest points sit (at a joint end or not), nothing else -- the geometry
+//      itself is not stored (it is 200 bytes a slot, more than all the rest). These results are
 //      stored for the touching slots only, in one compact list in ascending slot order,
 //      with a 4-byte index per slot (contact/touching_results.h): a third to a half of the
 //      listed slots touch, and the results are 60 bytes each;
@@ -29,6 +32,7 @@
 #include "contact/capsule_shape.h"
 #include "contact/contact_geometry.h"
 #include "contact/geometry/segment_segment.h"
+#include "contact/geometry/sphere_sphere.h"
 #include "contact/joint_contacts.h"
 #include "contact/joint_neighbors.h"
 #include "contact/pair_history.h"
@@ -84,8 +88,9 @@ class ContactPass {
   template <class Model>
   void compute(ElementStore& store, const NeighborList& list, const Model& model, double dt);
 
-  /// After compute(): the touching slots, ascending, with their results (the force on an
-  /// element also has the joint terms, joints()).
+  /// After compute(): the touching slots with their results, in evaluation order: the
+  /// sphere-sphere slots ascending, then the other slots ascending (the force on an element
+  /// also has the joint terms, joints()).
   std::span<const PairResult> touching() const { return results_.list(); }
   /// After compute(): whether slot k is a reported contact (touching and not a joint
   /// duplicate).
@@ -131,6 +136,8 @@ class ContactPass {
   std::size_t result_bytes() const { return results_.result_bytes(); }
 
  private:
+  /// Sorts the slots by pair kind (order_, sphere_slots_), at every rebuild.
+  void classify(const ElementStore& store, const NeighborList& list);
   void find_active(const ElementStore& store, const NeighborList& list);
   void gather(ElementStore& store, const NeighborList& list);
 
@@ -139,6 +146,11 @@ class ContactPass {
   PairHistory history_;
   JointContacts joints_;
   std::vector<std::uint8_t> swapped_;  ///< 1 when body i of the evaluation is pairs()[k].j
+  // The pair kinds, classified at every rebuild: the slots in evaluation order, the
+  // sphere-sphere slots first (ascending), then the others (ascending); empty when all
+  // slots are of one kind (the order is then the slots' own).
+  std::vector<std::uint32_t> order_;
+  std::size_t sphere_slots_ = 0;  ///< how many slots are sphere-sphere
   TouchingResults<PairResult> results_;
   std::vector<std::uint32_t> contacts_per_element_;
   bool tracking_ = false;
@@ -168,24 +180,11 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
                           double dt) {
   const auto& pairs = list.pairs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(pairs.size());
-  // Geometry and law of every listed pair. The history is updated in place: slot k reads
+  // The law and the result of a touching slot k (bodies a = i, b = j of the evaluation),
+  // shared by the kernels of every pair kind. The history is updated in place: slot k reads
   // and writes only its own state.
-  results_.evaluate(parallel_worth(n), [&](std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
-    const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
-    const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
-    // Bounding spheres apart: no contact (cheapest test; exact for spheres). Otherwise the
-    // closest axis points decide before any more of the geometry is computed (a third to
-    // a half of the listed pairs are apart).
-    const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
-    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
-      history_.touching[k] = 0;
-      return false;
-    }
-    ContactGeometry g;  // here, not above: pairs that are apart skip its initialisation
-    if (!touching_geometry(contact_capsule(s, s.axis[a], a), contact_capsule(s, s.axis[b], b), g)) {
-      history_.touching[k] = 0;
-      return false;
-    }
+  const auto contact = [&](std::size_t k, std::size_t a, std::size_t b, const ContactGeometry& g,
+                           std::uint8_t clamped, PairResult& out) FIBERDEM_ALWAYS_INLINE {
     const PairState state = history_.touching[k] ? history_.state[k] : PairState{};
     const RelativeMotion motion = relative_motion(g, s.velocity[a], s.angular_velocity[a],
                                                   s.velocity[b], s.angular_velocity[b]);
@@ -198,14 +197,61 @@ void ContactPass::compute(ElementStore& s, const NeighborList& list, const Model
     out.point = g.point;
     out.normal_force = r.normal_force;
     out.slot = static_cast<std::uint32_t>(k);
-    out.clamped = clamped_flags(g, swapped_[k]);
+    out.clamped = clamped;
     out.active = 1;  // find_active() drops the joint duplicates
     if (tracking_) {
       damped_[k] = r.damped;
       slipped_[k] = r.slipped;
     }
+  };
+  // Sphere-sphere slots: the sphere kernel (sphere_sphere.h; no axis, no chord, the closest
+  // points are the centres: never clamped). The arrays its test for apart pairs reads are
+  // captured as pointers by value, so that they stay in registers from slot to slot (the
+  // byte store of the touching flag may alias anything reached through a reference).
+  const ElementPair* const pair = pairs.data();
+  const std::uint8_t* const swapped = swapped_.data();
+  const Vec3* const position = s.position.data();
+  const double* const radius = s.radius.data();
+  std::uint8_t* const touching = history_.touching.data();
+  const auto sphere_pair = [pair, swapped, position, radius, touching, &contact](
+                               std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
+    const std::size_t a = swapped[k] ? pair[k].j : pair[k].i;
+    const std::size_t b = swapped[k] ? pair[k].i : pair[k].j;
+    // Exact for spheres up to the rounding of the root, which sphere_sphere decides.
+    const double reach = radius[a] + radius[b];
+    if ((position[a] - position[b]).squaredNorm() > reach * reach) {
+      touching[k] = 0;
+      return false;
+    }
+    ContactGeometry g;
+    if (!sphere_sphere(position[a], radius[a], position[b], radius[b], g)) {
+      touching[k] = 0;
+      return false;
+    }
+    contact(k, a, b, g, 0, out);
     return true;
-  });
+  };
+  // Every other slot: the general capsule geometry.
+  const auto capsule_pair = [&](std::size_t k, PairResult& out) FIBERDEM_ALWAYS_INLINE {
+    const std::size_t a = swapped_[k] ? pairs[k].j : pairs[k].i;
+    const std::size_t b = swapped_[k] ? pairs[k].i : pairs[k].j;
+    // Bounding spheres apart: no contact (cheapest test). Otherwise the closest axis points
+    // decide before any more of the geometry is computed (a third to a half of the listed
+    // pairs are apart).
+    const double reach = s.half_length[a] + s.radius[a] + s.half_length[b] + s.radius[b];
+    if ((s.position[a] - s.position[b]).squaredNorm() > reach * reach) {
+      history_.touching[k] = 0;
+      return false;
+    }
+    ContactGeometry g;  // here, not above: pairs that are apart skip its initialisation
+    if (!touching_geometry(contact_capsule(s, s.axis[a], a), contact_capsule(s, s.axis[b], b), g)) {
+      history_.touching[k] = 0;
+      return false;
+    }
+    contact(k, a, b, g, clamped_flags(g, swapped_[k]), out);
+    return true;
+  };
+  results_.evaluate(parallel_worth(n), order_, sphere_slots_, sphere_pair, capsule_pair);
   if (s.fiber_count() != s.size()) find_active(s, list);
   gather(s, list);
   joints_.compute(s, s.axis, model, dt);

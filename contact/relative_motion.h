@@ -17,9 +17,13 @@ struct RelativeMotion {
   Vec3 tangential_velocity = Vec3::Zero();  ///< v_t, m/s
 };
 
-inline RelativeMotion relative_motion(const ContactGeometry& g, const Vec3& velocity_i,
-                                      const Vec3& angular_velocity_i, const Vec3& velocity_j,
-                                      const Vec3& angular_velocity_j) {
+/// Always inlined (as the laws): out of line, the geometry and velocities it reads must be
+/// in memory, and the contact kernels keep them in registers.
+[[gnu::always_inline]] inline RelativeMotion relative_motion(const ContactGeometry& g,
+                                                             const Vec3& velocity_i,
+                                                             const Vec3& angular_velocity_i,
+                                                             const Vec3& velocity_j,
+                                                             const Vec3& angular_velocity_j) {
   RelativeMotion m;
   m.velocity = (velocity_j + angular_velocity_j.cross(g.lever_j)) -
                (velocity_i + angular_velocity_i.cross(g.lever_i));

@@ -17,7 +17,9 @@
 namespace fiberdem {
 
 /// The spring xi rotated into the plane normal to the unit vector normal, same length.
-inline Vec3 transport_spring(const Vec3& spring, const Vec3& normal) {
+/// Always inlined: called out of line from a contact kernel, it takes the contact normal by
+/// address, which keeps the kernel's whole geometry in memory instead of in registers.
+[[gnu::always_inline]] inline Vec3 transport_spring(const Vec3& spring, const Vec3& normal) {
   const double length2 = spring.squaredNorm();
   if (length2 == 0.0) return Vec3::Zero();
   const Vec3 projected = spring - spring.dot(normal) * normal;

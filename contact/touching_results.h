@@ -4,9 +4,12 @@
 // of it never written. Here each item keeps a 4-byte index into one compact list of the
 // touching items' results (kNone when it is apart), and the list holds the results in
 // ascending item order.
+// Items of two kinds (sphere and capsule pairs) may be taken in a fixed order of positions
+// that puts each kind in one contiguous run, evaluated by its own kernel; the list is then
+// in position order. Below, "item order" means position order.
 //
-// The loop is parallel over contiguous chunks of items, one per thread, ascending with the
-// thread number (the chunks of schedule(static)). Thread 0 appends the results of its
+// The loop is parallel over contiguous chunks of positions, one per thread, ascending with
+// the thread number (the chunks of schedule(static)). Thread 0 appends the results of its
 // touching items to the list itself; every other thread appends to its own buffer. The
 // buffers are then laid end to end behind thread 0's part in thread order (ordered_append,
 // core/parallel.h), which is ascending item order on any thread count, and each thread adds
@@ -67,12 +70,22 @@ class TouchingResults {
   /// and, when it does, has filled `result` (otherwise `result` is discarded). Parallel
   /// over contiguous chunks when `parallel`.
   template <class Touches>
-  void evaluate(bool parallel, Touches&& touches);
+  void evaluate(bool parallel, Touches&& touches) {
+    evaluate(parallel, {}, index_.size(), touches, touches);
+  }
+  /// The same over items taken in the order `order` (item order[p] at position p; empty:
+  /// the identity) by two kernels: first(k, result) for the positions below `split`,
+  /// second(k, result) for the others, each a plain loop over its own contiguous run. The
+  /// list is then in position order (first's items, then second's).
+  template <class First, class Second>
+  void evaluate(bool parallel, std::span<const std::uint32_t> order, std::size_t split,
+                First&& first, Second&& second);
 
   std::size_t items() const { return index_.size(); }
   /// Position of item k's result in the list, or kNone when k is apart.
   std::uint32_t index(std::size_t k) const { return index_[k]; }
-  /// The touching items' results, ascending item order.
+  /// The touching items' results, in the order of evaluate()'s positions (ascending item
+  /// order for the one-kernel evaluate()).
   std::span<const Result> list() const { return {list_.data(), list_.size()}; }
   std::span<Result> list() { return {list_.data(), list_.size()}; }
   const Result& operator[](std::uint32_t position) const { return list_.data()[position]; }
@@ -170,13 +183,16 @@ void TouchingResults<Result>::rebalance(std::size_t threads) {
 }
 
 template <class Result>
-template <class Touches>
-void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
+template <class First, class Second>
+void TouchingResults<Result>::evaluate(bool parallel, std::span<const std::uint32_t> order,
+                                       std::size_t split, First&& first, Second&& second) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(index_.size());
+  const std::ptrdiff_t cut = std::min(static_cast<std::ptrdiff_t>(split), n);
   const std::size_t max_threads = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
   if (spill_.size() + 1 < max_threads) spill_.resize(max_threads - 1);
   if (counts_.size() < max_threads) counts_.resize(max_threads);
   if (max_threads > 1) chunk_ends(max_threads);
+  const std::uint32_t* items = order.empty() ? nullptr : order.data();
 #pragma omp parallel if (parallel && max_threads > 1)
   {
     const std::ptrdiff_t threads = omp_get_num_threads(), me = omp_get_thread_num();
@@ -192,24 +208,34 @@ void TouchingResults<Result>::evaluate(bool parallel, Touches&& touches) {
     Result* data = out.data();
     std::size_t size = 0, capacity = out.capacity;
     std::uint32_t* index = index_.data();
-    for (std::ptrdiff_t k = lo; k < hi; ++k) {
-      if (size == capacity) {
-        out.used = size;
-        out.grow(size + 1);
-        data = out.data();
-        capacity = out.capacity;
+    const auto item_at = [items](std::ptrdiff_t p) {
+      return items ? std::size_t{items[p]} : static_cast<std::size_t>(p);
+    };
+    // One kernel over positions [from, to) of this thread's chunk. The kernel is taken by
+    // value: a local copy of its captures, which no store of its body can alias.
+    const auto run = [&](std::ptrdiff_t from, std::ptrdiff_t to, auto touches) {
+      for (std::ptrdiff_t p = from; p < to; ++p) {
+        if (size == capacity) {
+          out.used = size;
+          out.grow(size + 1);
+          data = out.data();
+          capacity = out.capacity;
+        }
+        const std::size_t k = item_at(p);
+        index[k] = touches(k, data[size]) ? static_cast<std::uint32_t>(size++) : kNone;
       }
-      index[k] = touches(static_cast<std::size_t>(k), data[size])
-                     ? static_cast<std::uint32_t>(size++)
-                     : kNone;
-    }
+    };
+    run(lo, std::min(hi, cut), first);
+    run(std::max(lo, cut), hi, second);
     out.used = size;
     if (threads > 1) {
       const std::uint32_t offset =
           static_cast<std::uint32_t>(ordered_append(list_, out, true, counts_));
       if (offset > 0)
-        for (std::ptrdiff_t k = lo; k < hi; ++k)
+        for (std::ptrdiff_t p = lo; p < hi; ++p) {
+          const std::size_t k = item_at(p);
           if (index[k] != kNone) index[k] += offset;
+        }
     } else {
       counts_[0] = size;
     }

@@ -59,7 +59,7 @@ double unbalanced_force_ratio(const Simulation& sim) {
   }
   double contact = 0.0;
   std::size_t contacts = 0;
-  for (const PairResult& r : sim.contacts().touching())  // ascending slot order
+  for (const PairResult& r : sim.contacts().touching())  // evaluation order (fixed)
     if (r.active) {
       contact += r.force_on_first.norm();
       ++contacts;
@@ -75,7 +75,7 @@ double unbalanced_force_ratio(const Simulation& sim) {
 Eigen::Matrix3d fabric_tensor(const Simulation& sim) {
   Eigen::Matrix3d phi = Eigen::Matrix3d::Zero();
   std::size_t n = 0;
-  for (const PairResult& r : sim.contacts().touching())  // ascending slot order
+  for (const PairResult& r : sim.contacts().touching())  // evaluation order (fixed)
     if (r.active) {
       const Vec3 normal =
           sim.contacts().slot_geometry(sim.elements(), sim.neighbors(), r.slot).normal;

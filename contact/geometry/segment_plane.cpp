@@ -1,4 +1,5 @@
-// Capsule-plane contact geometry: one sphere-plane contact per penetrating axis end.
+// Capsule-plane contact geometry: one sphere-plane contact (sphere_plane) per penetrating
+// axis end.
 #include "contact/geometry/segment_plane.h"
 
 #include <algorithm>
@@ -18,27 +19,9 @@ PlaneContacts segment_plane(const Capsule& c, const Plane& plane) {
     ContactGeometry& g = out.contact[out.count];
     out.end[out.count] = e;
     ++out.count;
-    g.touching = true;
-    g.normal = -plane.normal;
-    g.overlap = overlap;
-    g.point = end_centre - (c.radius - 0.5 * overlap) * plane.normal;
+    sphere_plane(end_centre, c.radius, overlap, plane, g);
     g.lever_i = g.point - c.centre;
-    g.lever_j = g.point - plane.point;
     g.s = s;
-    g.t = 0.0;
-    g.pattern = ContactPattern::end_wall;
-    g.crossing_sine = 0.0;
-    // The end is treated as a whole sphere (weight 1) on a flat (curvature 0): K = I/r.
-    g.cap_weight_i = 1.0;
-    g.cap_weight_j = 1.0;
-    g.curvature_min = g.curvature_max = 1.0 / c.radius;
-    // Chord of the sphere cut by the plane, 2 sqrt(delta (2r - delta)), kept growing as
-    // 2 sqrt(delta r) once the end centre is past the plane (delta > r), and chord x delta
-    // as the depth integral (an upper bound of the true one). With them the line force
-    // (pi/4) E* l delta is at least 1.18 times the Hertz force at every overlap, so the
-    // normal law stays on its Hertz branch (R* = r) as physics.md prescribes.
-    g.line_length = 2.0 * std::sqrt(overlap * std::max(2.0 * c.radius - overlap, c.radius));
-    g.line_depth_integral = g.line_length * overlap;
   }
   return out;
 }

@@ -35,17 +35,13 @@ struct PlaneContacts {
 /// lever_j is measured from plane.point (walls do not rotate; it is not used for torque).
 PlaneContacts segment_plane(const Capsule& c, const Plane& plane);
 
-/// segment_plane for a sphere of centre `centre` and radius r (a capsule of half length 0,
-/// whose only end is its centre: axis_point(c, 0) = centre + 0 axis): when it touches the
-/// plane, writes every field of out as segment_plane's contact[0] and returns true, else
-/// returns false and leaves out alone. The same arithmetic in the same order, without the
-/// axis (bit-identical, tested; the one exception is a centre coordinate that is exactly
-/// -0.0, which segment_plane's + 0 axis may turn into +0.0). Inline, so that the wall pass
-/// writes a sphere's geometry straight into its local.
-inline bool touching_sphere_plane(const Vec3& centre, double radius, const Plane& plane,
-                                  ContactGeometry& out) {
-  const double overlap = radius - (centre - plane.point).dot(plane.normal);
-  if (!(overlap > 0.0)) return false;
+/// The contact of a sphere (centre, radius) with plane at overlap = radius - height > 0
+/// (height = (centre - plane.point) . plane.normal): writes every field of out, with s = 0
+/// and the levers from the sphere's centre. segment_plane makes each of its end contacts
+/// with it; the wall pass calls it for spheres directly, with the height it has already.
+/// Inline, so that the wall pass writes the geometry straight into its local.
+inline void sphere_plane(const Vec3& centre, double radius, double overlap, const Plane& plane,
+                         ContactGeometry& out) {
   out.touching = true;
   out.normal = -plane.normal;
   out.overlap = overlap;
@@ -56,12 +52,17 @@ inline bool touching_sphere_plane(const Vec3& centre, double radius, const Plane
   out.t = 0.0;
   out.pattern = ContactPattern::end_wall;
   out.crossing_sine = 0.0;
+  // The end is treated as a whole sphere (weight 1) on a flat (curvature 0): K = I/r.
   out.cap_weight_i = 1.0;
   out.cap_weight_j = 1.0;
   out.curvature_min = out.curvature_max = 1.0 / radius;
+  // Chord of the sphere cut by the plane, 2 sqrt(delta (2r - delta)), kept growing as
+  // 2 sqrt(delta r) once the centre is past the plane (delta > r), and chord x delta as the
+  // depth integral (an upper bound of the true one). With them the line force
+  // (pi/4) E* l delta is at least 1.18 times the Hertz force at every overlap, so the
+  // normal law stays on its Hertz branch (R* = r) as physics.md prescribes.
   out.line_length = 2.0 * std::sqrt(overlap * std::max(2.0 * radius - overlap, radius));
   out.line_depth_integral = out.line_length * overlap;
-  return true;
 }
 
 }  // namespace fiberdem

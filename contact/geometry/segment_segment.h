@@ -6,7 +6,8 @@
 //    5.1.9), with the line parameter taken from cross products so that it stays
 //    accurate for nearly parallel axes. Exactly parallel axes (sin^2 theta < 1e-24)
 //    take the middle of the overlap of their projections. Zero-length segments
-//    (spheres) need no special case: their parameter range is [0, 0].
+//    (spheres) need no special case: their parameter range is [0, 0] (but segment_segment
+//    gives two spheres to the sphere kernel, sphere_sphere.h).
 // 2. overlap delta = r_i + r_j - |Q - P|, normal n = (Q - P)/|Q - P|. When the axes
 //    meet (|Q - P| < 1e-9 (r_i + r_j)) n is taken normal to both axes (for parallel
 //    axes: normal to the axis by a fixed rule), with its sign fixed deterministically.
@@ -39,6 +40,7 @@
 
 #include "contact/capsule_shape.h"
 #include "contact/contact_geometry.h"
+#include "contact/geometry/sphere_sphere.h"
 
 namespace fiberdem {
 
@@ -47,29 +49,22 @@ namespace fiberdem {
 /// crossing_sine, point (= x0) and the levers are filled.
 ContactGeometry segment_segment(const Capsule& a, const Capsule& b);
 
-/// segment_segment without the shortcut for two spheres (touching_spheres, which gives the
-/// same bits): for tests of that shortcut.
+/// segment_segment without the sphere kernel for two spheres (sphere_sphere.h): the exact
+/// general geometry, for the tests that bound the sphere kernel against it.
 ContactGeometry segment_segment_general(const Capsule& a, const Capsule& b);
 
 /// touching_geometry for capsules that are not both spheres (out of line).
 bool touching_geometry_general(const Capsule& a, const Capsule& b, ContactGeometry& out);
 
-/// Two spheres (half lengths 0): segment_segment's arithmetic for a touching pair with what
-/// is known in advance folded in, bit for bit (tested). When the spheres touch, writes every
-/// field of out and returns true; else returns false and leaves out alone. P and Q are the
-/// centres (s = t = 0, end_end); a sphere is all cap (weights 1), so in the relative
-/// curvature (relative_curvature.h) M = 0: spread = 0, K_max = k_sum - 0.5 (0 + 0 - 0) =
-/// k_sum, det K = k_sum (k_i + k_j) + 0 = k_sum^2, K_min = clamp(det/K_max) (within an ulp
-/// of K_max, not always equal: kept). The anisotropy is then below 1e-15, far under the
-/// 1e-12 of the chord search, so no chord is searched and the point is x0; the blend with
-/// the isotropic chord is written without its zero terms (own * 0 + x is x for own >= 0,
-/// x >= 0). Inline, so the contact pass writes the geometry of a sphere pair straight into
-/// its local (no default-initialised copy).
-inline bool touching_spheres(const Capsule& a, const Capsule& b, ContactGeometry& out);
+/// Two spheres (half lengths 0): the sphere kernel, sphere_sphere.h (their axes play no
+/// part). segment_segment and touching_geometry take it for every sphere pair.
+inline bool touching_spheres(const Capsule& a, const Capsule& b, ContactGeometry& out) {
+  return sphere_sphere(a.centre, a.radius, b.centre, b.radius, out);
+}
 
 /// When the capsules touch, sets out = segment_segment(a, b) and returns true; else returns
 /// false and leaves out alone. Bit-identical to segment_segment, without computing (or
-/// writing) a geometry for pairs that are apart: the contact pass's entry point.
+/// writing) a geometry for pairs that are apart.
 inline bool touching_geometry(const Capsule& a, const Capsule& b, ContactGeometry& out) {
   if (a.half_length == 0.0 && b.half_length == 0.0) return touching_spheres(a, b, out);
   return touching_geometry_general(a, b, out);
@@ -86,55 +81,13 @@ AxisParameters closest_axis_parameters(const Capsule& a, const Capsule& b);
 double distance_to_axis(const Capsule& c, const Vec3& x);
 
 namespace detail {
-// Constants of segment_segment.cpp that the inline sphere path shares (see there).
-inline constexpr double kMeetingFraction = 1e-9;
+// Constants of segment_segment.cpp (see there).
+using fiberdem::kMeetingFraction;
 inline constexpr double kIsotropyBlend = 0.2;
 inline constexpr double kNegligibleAnisotropy = 1e-12 * kIsotropyBlend;
 /// The normal when the axes meet (|Q - P| below kMeetingFraction of the radius sum).
 Vec3 normal_of_meeting_axes(const Capsule& a, const Capsule& b, const Vec3& axis_cross,
                             double sin2);
 }  // namespace detail
-
-inline bool touching_spheres(const Capsule& a, const Capsule& b, ContactGeometry& out) {
-  const Vec3 pq = b.centre - a.centre;
-  const double distance = pq.norm();
-  const double radius_sum = a.radius + b.radius;
-  const double overlap = radius_sum - distance;
-  if (!(overlap > 0.0)) return false;
-  // The relative curvature (see above): K_max = k_sum exactly, K_min within an ulp of it.
-  const double k_i = 1.0 / a.radius, k_j = 1.0 / b.radius, k_sum = k_i + k_j;
-  const double k_max = k_sum;
-  const double k_min = std::clamp(k_sum * k_sum / k_max, 0.0, k_max);
-  const double anisotropy = (k_max - k_min) / (k_max + k_min);
-  // Never taken (the anisotropy is ~1e-16 at most); kept so that the path cannot differ.
-  if (anisotropy >= detail::kNegligibleAnisotropy) {
-    out = segment_segment_general(a, b);
-    return true;
-  }
-  const Vec3 axis_cross = a.axis.cross(b.axis);
-  const double sin2 = axis_cross.squaredNorm();
-  out.touching = true;
-  out.normal = distance > detail::kMeetingFraction * radius_sum
-                   ? Vec3(pq / distance)
-                   : detail::normal_of_meeting_axes(a, b, axis_cross, sin2);
-  out.overlap = overlap;
-  out.s = 0.0;
-  out.t = 0.0;
-  out.pattern = ContactPattern::end_end;
-  out.crossing_sine = std::min(1.0, std::sqrt(sin2));
-  out.point = a.centre + (a.radius - 0.5 * overlap) * out.normal;
-  // The blend of the empty chord with the isotropic one (weight 1 - own, own ~ 0).
-  const double own = anisotropy / detail::kIsotropyBlend;
-  const double isotropic_length = 2.0 * std::sqrt(2.0 * overlap / (0.5 * (k_min + k_max)));
-  out.line_length = (1.0 - own) * isotropic_length;
-  out.line_depth_integral = (1.0 - own) * (2.0 / 3.0) * isotropic_length * overlap;
-  out.cap_weight_i = 1.0;
-  out.cap_weight_j = 1.0;
-  out.curvature_min = k_min;
-  out.curvature_max = k_max;
-  out.lever_i = out.point - a.centre;
-  out.lever_j = out.point - b.centre;
-  return true;
-}
 
 }  // namespace fiberdem

@@ -66,11 +66,13 @@ struct MindlinTangential {
 
   /// normal_force: the total normal force f_n >= 0 (N) that bounds friction. With kEnergy
   /// the result also carries the energy it took (damped, slipped); without, those stay 0
-  /// and cost nothing.
+  /// and cost nothing. Always inlined, as KidokoroNormal::force: called out of line, the
+  /// geometry, motion and normal force it reads must first be stored to memory (for a
+  /// sphere contact, about a third of its instructions).
   template <bool kEnergy = false>
-  TangentialForce force(const ContactGeometry& g, const RelativeMotion& motion,
-                        const PairState& state, const NormalForce& elastic, double normal_force,
-                        double mass_eff, double dt) const {
+  [[gnu::always_inline]] inline TangentialForce force(
+      const ContactGeometry& g, const RelativeMotion& motion, const PairState& state,
+      const NormalForce& elastic, double normal_force, double mass_eff, double dt) const {
     TangentialForce out;
     const double k_t = 8.0 * params.effective_shear_modulus * elastic.contact_radius;
     out.stiffness = k_t;

@@ -1,9 +1,11 @@
-// The wall pass's sphere path (touching_sphere_plane, the axis-aligned height filter, no
-// axis) gives the bits of the general capsule path: spheres near the six walls of a box and
-// a tilted seventh wall, moving and spinning over many steps, against a plain reference with
-// the general geometry (segment_plane with the element's axis, the full dot-product height,
-// end_mass_shares) and the history in a map. Everything is compared bit for bit: the sphere
-// path is an exact rewriting, so no tolerance applies.
+// The wall pass's sphere kernel (sphere_plane at the axis-aligned height, no axis, the whole
+// mass) gives the values of the general capsule path: spheres near the six walls of a box
+// and a tilted seventh wall, moving and spinning over many steps, against a plain reference
+// with the general geometry (segment_plane with the element's axis, the full dot-product
+// height, end_mass_shares) and the history in a map. Both make the contact with the same
+// sphere_plane from the same overlap (the axis-aligned height is the dot product's value),
+// so every force, torque and wall total is compared with ==, no tolerance (a zero may
+// differ in sign only: -f against 0 - f).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -25,7 +27,7 @@ constexpr double kE = 6.35e6, kNu = 0.45, kRho = 1261.0, kDt = 1e-5;
 
 }  // namespace
 
-TEST_CASE("wall contacts of spheres match the general capsule path bit for bit",
+TEST_CASE("wall contacts of spheres equal those of the general capsule path",
           "[boundary][walls][sphere]") {
   const double side = 0.05, r = 6e-4;
   const std::size_t n = 600;

@@ -1,7 +1,6 @@
-// The contact pass's shortcuts give the same bits as the general geometry: the sphere-sphere
-// path of segment_segment against segment_segment_general, and touching_geometry against
-// segment_segment, on random pairs concentrated around first touch (where a different
-// decision would show).
+// touching_geometry (the contact pass's entry) gives the bits of segment_segment, on random
+// pairs concentrated around first touch (where a different decision would show). The sphere
+// kernel against the general geometry: test_sphere_shortcuts.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,33 +16,6 @@ using namespace fiberdem;
 using test::random_unit;
 using test::same_bits;
 using test::same_geometry;
-
-TEST_CASE("segment_segment: the sphere-sphere path is bit-identical to the general path",
-          "[contact][segment_segment]") {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  int touching = 0;
-  for (int k = 0; k < 20000; ++k) {
-    Capsule a, b;
-    a.radius = 1e-3 * (0.5 + u(rng));
-    b.radius = k % 3 == 0 ? a.radius : 1e-3 * (0.5 + u(rng));
-    a.axis = random_unit(rng);
-    b.axis = random_unit(rng);
-    a.centre = Vec3(u(rng), u(rng), u(rng)) * 0.1;
-    // Centre distances from deep overlap (0.5 of the radius sum) to just apart (1.05).
-    const double gap = (a.radius + b.radius) * (0.5 + 0.55 * u(rng));
-    b.centre = a.centre + gap * random_unit(rng);
-    if (k % 97 == 0) b.centre = a.centre;  // coincident centres: the meeting-axes normal
-    const ContactGeometry fast = segment_segment(a, b);
-    const ContactGeometry general = segment_segment_general(a, b);
-    touching += general.touching ? 1 : 0;
-    INFO("pair " << k);
-    REQUIRE(same_geometry(fast, general));
-  }
-  // The draw makes about 9 in 11 pairs touch: both branches are exercised.
-  CHECK(touching > 10000);
-  CHECK(touching < 20000);
-}
 
 TEST_CASE("touching_geometry decides exactly as segment_segment", "[contact][segment_segment]") {
   std::mt19937_64 rng(11);
