@@ -1,5 +1,6 @@
 // ContactPass on its own: each touching slot gets exactly the model's force for its
-// geometry, in the frame of the lower stable id; the forces and torques it adds to the
+// geometry, in the frame of the lower stable id, and the touching slots come in evaluation
+// order (sphere-sphere slots first, each kind ascending); the forces and torques it adds to the
 // store balance (Newton's third law, torques about the contact point); the history of a
 // slot is the model's state of the step before; the results are bit-identical on any
 // thread count; and a partner at a joint is reported once.
@@ -11,6 +12,7 @@
 
 #include "contact/contact_model.h"
 #include "contact/contact_pass.h"
+#include "contact/joint_neighbors.h"
 #include "core/neighbor_list.h"
 #include "core/parallel.h"
 #include "core/reorder.h"
@@ -31,9 +33,14 @@ FiberContactModel model() {
 }
 
 // A dense random packing with overlaps, random motion, and the store reversed fiber by
-// fiber so that the evaluation frame (lower stable id first) differs from the slot's.
+// fiber so that the evaluation frame (lower stable id first) differs from the slot's. Every
+// single-element fiber is made a sphere of half length exactly 0 (add_straight_fiber leaves
+// the packing's spheres a half length of round-off), so that both pair kinds, sphere-sphere
+// and capsule, are in the list in numbers.
 ElementStore moving_packing() {
   ElementStore s = test::random_packing(500, 11, 0.015);
+  for (std::size_t e = 0; e < s.size(); ++e)
+    if (!bonded_below(s, e) && !bonded_above(s, e)) s.half_length[e] = 0.0;
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0.0, 1.0);
   for (std::size_t e = 0; e < s.size(); ++e) {
@@ -93,13 +100,23 @@ TEST_CASE("contact pass: every touching slot gets the model's force, and its his
   const auto touching = p.pass.touching();
   REQUIRE(touching.size() > 200);
 
-  std::size_t next = 0, wrong = 0, swapped = 0;
+  std::size_t next = 0, wrong = 0, swapped = 0, sphere_pairs = 0;
   std::vector<PairState> first_states(p.list.pairs().size());
-  for (std::size_t k = 0; k < p.list.pairs().size(); ++k) {
+  const auto spheres = [&](std::size_t k) {
+    return p.store.half_length[p.list.pairs()[k].i] == 0.0 &&
+           p.store.half_length[p.list.pairs()[k].j] == 0.0;
+  };
+  // The slots in evaluation order: the sphere-sphere ones ascending, then the others.
+  std::vector<std::size_t> order;
+  for (const bool kind : {true, false})
+    for (std::size_t k = 0; k < p.list.pairs().size(); ++k)
+      if (spheres(k) == kind) order.push_back(k);
+  for (const std::size_t k : order) {
     const SlotEvaluation e = evaluate_slot(p.store, p.list, k, PairState{});
     wrong += e.touching != (p.pass.history().touching[k] == 1);
     if (!e.touching) continue;
-    // The touching list holds the touching slots in ascending order.
+    sphere_pairs += spheres(k) ? 1 : 0;
+    // The touching list holds the touching slots in evaluation order.
     if (next >= touching.size() || touching[next].slot != k) {
       ++wrong;
       continue;
@@ -114,6 +131,9 @@ TEST_CASE("contact pass: every touching slot gets the model's force, and its his
   }
   CHECK(next == touching.size());
   CHECK(swapped > 50);  // both frames are exercised
+  // Both kinds are exercised (the sphere kernel and the general one).
+  CHECK(sphere_pairs > 10);
+  CHECK(touching.size() - sphere_pairs > 200);
   CHECK(wrong == 0);
 
   // The second step at the same positions starts from the first step's states.

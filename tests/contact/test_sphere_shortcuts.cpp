@@ -30,18 +30,19 @@ using test::same_geometry;
 // and K_min = det K / K_max each within a few ulps of 1/r_i + 1/r_j) and the chord blended
 // by the weight 1 - anisotropy / 0.2, whose anisotropy is that round-off (below 1e-15).
 // So every value differs by round-off only: a few ulps of its operands, times at most 5
-// (1/0.2) where the blend enters. The bounds below, 1e-13 relative for the curvatures and
-// the chord and 1e-13 of the radius sum (plus 4 ulps of the coordinates) for points and
-// lengths, sit a hundred times above that and far below anything the force resolves
-// (F ~ delta^1.5: a relative 1e-13). crossing_sine, and the normal where the centres meet,
-// come from the axes in the general path; a sphere's axis is arbitrary, so they are not
-// compared (the kernel gives 0 and +z).
+// (1/0.2) where the blend enters. The bounds below are 1e-13 relative for the curvatures and
+// the chord (a hundred times that; the largest difference seen is under 1e-15) and, for
+// points and lengths, 1e-13 of the radius sum plus 4 ulps of the coordinates (the points
+// differ by the rounding of the coordinates: the largest seen is 0.14 of the bound); both
+// far below anything the force resolves (F ~ delta^1.5: a relative 1e-13). crossing_sine, and the
+// normal where the centres meet, come from the axes in the general path; a sphere's axis is
+// arbitrary, so they are not compared (the kernel gives 0 and +z).
 TEST_CASE("sphere_sphere: the general segment-segment geometry within round-off",
           "[contact][segment_segment][sphere]") {
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int touching = 0, apart = 0;
-  double worst_relative = 0.0, worst_length = 0.0;
+  double worst_relative = 0.0, worst_length = 0.0;  // the latter as a fraction of its bound
   for (int k = 0; k < 40000; ++k) {
     Capsule a, b;
     // Radii over two decades, every third pair of equal radii (the packings' case).
@@ -82,7 +83,7 @@ TEST_CASE("sphere_sphere: the general segment-segment geometry within round-off"
     const double length_bound = 1e-13 * sum + coordinate;
     const auto length_error = [&](const Vec3& x, const Vec3& y) {
       const double e = (x - y).norm();
-      worst_length = std::max(worst_length, e / sum);
+      worst_length = std::max(worst_length, e / length_bound);
       return e;
     };
     const auto relative_error = [&](double x, double y) {
@@ -112,14 +113,15 @@ TEST_CASE("sphere_sphere: the general segment-segment geometry within round-off"
     // centres at r_i - delta/2 from centre i.
     CHECK(fast.curvature_min == fast.curvature_max);
     CHECK(fast.curvature_min == 1.0 / a.radius + 1.0 / b.radius);
-    CHECK(std::abs(fast.lever_i.norm() - (a.radius - 0.5 * fast.overlap)) <= length_bound);
+    CHECK(length_error(fast.lever_i, (a.radius - 0.5 * fast.overlap) * fast.normal) <=
+          length_bound);
   }
   // Both branches exercised (about 9 in 11 touch).
   CHECK(touching > 20000);
   CHECK(apart > 2000);
   // The differences are round-off, as argued above (far inside the bounds).
   CHECK(worst_relative < 1e-14);
-  CHECK(worst_length < 1e-14);
+  CHECK(worst_length < 0.5);
 }
 
 TEST_CASE("kidokoro_normal: the isotropic effective radius is the general expression's bits",
