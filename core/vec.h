@@ -22,12 +22,21 @@ inline Vec3 body_axis(const Quat& q) {
 
 /// Quaternion of a rotation by the rotation vector phi (exact exponential map).
 inline Quat quat_from_rotation_vector(const Vec3& phi) {
-  const double angle = phi.norm();
-  if (angle < 1e-12) {
-    // Second-order series keeps the map smooth and the result unit to round-off.
-    Quat q(1.0 - angle * angle / 8.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z());
-    return q.normalized();
+  // q = (cos h, (sin h / h) phi/2) with h = |phi|/2. Half angles h <= 1/8 (every drift of a
+  // time step, nearly): cos h and sin h / h by their Taylor series in t = h^2; for t <= 1/64
+  // the terms after t^5 add less than t^6/12! < 3e-20 (round-off), so six terms each give
+  // sin and cos to an ulp or two without sincos and the square root, down to phi = 0.
+  const double t = 0.25 * phi.squaredNorm();
+  if (t <= 1.0 / 64.0) {
+    double c = -1.0 / 3628800.0, sinc = -1.0 / 39916800.0;
+    for (const double k : {1.0 / 40320.0, -1.0 / 720.0, 1.0 / 24.0, -1.0 / 2.0, 1.0})
+      c = k + t * c;
+    for (const double k : {1.0 / 362880.0, -1.0 / 5040.0, 1.0 / 120.0, -1.0 / 6.0, 1.0})
+      sinc = k + t * sinc;
+    const double s = 0.5 * sinc;
+    return Quat(c, s * phi.x(), s * phi.y(), s * phi.z());
   }
+  const double angle = std::sqrt(4.0 * t);
   const double s = std::sin(0.5 * angle) / angle;
   return Quat(std::cos(0.5 * angle), s * phi.x(), s * phi.y(), s * phi.z());
 }
