@@ -10,7 +10,9 @@
 //   joint points p_i = x_i + h_i a_i, p_j = x_j - h_j a_j   (h = Lc/2, a = unit axis)
 //   gap g = p_j - p_i, bond axis n = (a_i + a_j)/|a_i + a_j|, d_n = g.n, d_t = g - d_n n
 //   relative rotation q_dev = (q_i^-1 q_j) q0^-1, theta = its rotation vector in the
-//   body frame of i; twist = the component along n (in that frame), bending = the rest.
+//   body frame of i; twist = the component along n (in that frame), bending = the rest
+//   (evaluated in the lab frame, where theta is q_i theta and n is n: the same vectors
+//   rotated, see bond_force).
 // Force on i (on j the opposite) and moment on i (on j the opposite):
 //   F = k_n d_n n + k_t d_t + c_n v_n + c_t v_t
 //   M = q_i (k_b theta_b + k_tw theta_tw) + c_b w_t + c_tw w_n
@@ -111,17 +113,21 @@ inline BondResult bond_force(const BondParams& p, const Quat& rest_rotation, con
   const Vec3 f = (p.stiffness_normal * dn + p.damping_normal * vn) * n + p.stiffness_shear * dt +
                  p.damping_shear * vt;
 
-  // Relative rotation in the body frame of i, measured from the rest state.
-  const Quat qi_inv = s.orientation_i.conjugate();
-  const Vec3 theta = rotation_vector((qi_inv * s.orientation_j) * rest_rotation.conjugate());
-  const Vec3 n_body = qi_inv * n;
-  const Vec3 theta_twist = theta.dot(n_body) * n_body;
+  // The relative rotation from the rest state, as a lab-frame rotation vector: q_i q_dev
+  // q_i^-1 = q_j q0^-1 q_i^-1, whose logarithm is q_i theta (the log map commutes with the
+  // rotation of frames). Its split along the lab-frame n and the moment it gives are those
+  // of the body-frame theta rotated by q_i, without rotating n into the body frame and the
+  // moment back. A rest rotation of exactly 1 (straight rest) multiplies nothing.
+  const Quat qj_rest = rest_rotation.coeffs() == Quat::Identity().coeffs()
+                           ? s.orientation_j
+                           : Quat(s.orientation_j * rest_rotation.conjugate());
+  const Vec3 theta = rotation_vector(qj_rest * s.orientation_i.conjugate());
+  const Vec3 theta_twist = theta.dot(n) * n;
   const Vec3 theta_bend = theta - theta_twist;
   const Vec3 w_rel = s.angular_velocity_j - s.angular_velocity_i;
   const Vec3 w_n = w_rel.dot(n) * n;
-  const Vec3 m =
-      s.orientation_i * (p.stiffness_bend * theta_bend + p.stiffness_twist * theta_twist) +
-      p.damping_bend * (w_rel - w_n) + p.damping_twist * w_n;
+  const Vec3 m = p.stiffness_bend * theta_bend + p.stiffness_twist * theta_twist +
+                 p.damping_bend * (w_rel - w_n) + p.damping_twist * w_n;
 
   BondResult r;
   r.force_on_i = f;
