@@ -27,22 +27,38 @@ std::vector<SavedStates::Record> JointContacts::records(const ElementStore& s) c
 
 void JointContacts::on_rebuild(const ElementStore& s, const NeighborList& list) {
   // Terms in slot order (a deterministic function of the list): (J_i, j) when (i+1, j) is
-  // listed too, (J_j, i) when (i, j+1) is, and the two joints when (i+1, j+1) is as well.
+  // listed too, (J_j, i) when (i, j+1) is, and the two joints when (i+1, j+1) is as well;
+  // of those, only the terms whose bodies can touch before the list is rebuilt. The list
+  // lives while no axis end has moved more than skin/2 since its build, so no point of an
+  // axis segment and no joint centre (each a fixed mean of axis ends) moves more than
+  // skin/2 from where it was then. This is called after a build or after a restore (when
+  // the elements may already have moved skin/2): from now until the next build every such
+  // point moves less than skin, and the distance of two bodies changes by less than 2 skin.
+  // A term farther apart than that is apart at every step of the list's life: its
+  // contribution is exactly zero (apart terms add nothing, not even a zero, in gather), so
+  // leaving it out changes no bit. The thousandth of the skin covers the rounding of the
+  // distance.
   terms_.clear();
+  const double margin = 2.001 * list.skin();
+  const auto push_if_near = [&](const JointTerm& t) {
+    const std::array<Capsule, 2> bodies = term_bodies(s, s.axis, t);
+    const Capsule &a = bodies[0], &b = bodies[1];
+    if (distance_to_axis(b, a.centre) < a.radius + b.radius + margin) terms_.push_back(t);
+  };
   const auto& pairs = list.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const std::uint32_t i = pairs[k].i, j = pairs[k].j;
     const bool joint_i = joint_neighbor_slot(s, list, i, +1, j) != kNoSlot;
     const bool joint_j = joint_neighbor_slot(s, list, j, +1, i) != kNoSlot;
-    if (joint_i) terms_.push_back({i, j, false});
-    if (joint_j) terms_.push_back({j, i, false});
+    if (joint_i) push_if_near({i, j, false});
+    if (joint_j) push_if_near({j, i, false});
     if (joint_i && joint_j && pair_slot(list, i + 1, j + 1) != kNoSlot) {
       // Body i of the evaluation: the joint of the lower stable id (a frame that does
       // not depend on the store's order, as for pairs).
       if (s.id[i] < s.id[j])
-        terms_.push_back({i, j, true});
+        push_if_near({i, j, true});
       else
-        terms_.push_back({j, i, true});
+        push_if_near({j, i, true});
     }
   }
 
@@ -112,19 +128,18 @@ void JointContacts::gather(ElementStore& s, const std::vector<Vec3>& axis) {
       const Result& r = results_[at];
       const Role role = static_cast<Role>(entries_[q] & ((1u << kRoleBits) - 1));
       if (role == element_j) {
-        const Vec3 on_j = -r.force_i;
-        f += on_j;
-        t += (r.point - s.position[e]).cross(on_j);
+        f += -r.force_i;
+        t += r.moment_j;
         continue;
       }
       // A joint sphere: half the force at the joint end of e, half the moment about the
-      // joint centre (the lower element of the joint is e or e-1).
+      // joint centre.
       const bool lower = role == joint_lower_i || role == joint_lower_j;
-      const Vec3 on = role == joint_lower_i || role == joint_upper_i ? r.force_i : Vec3(-r.force_i);
-      const Vec3 centre = joint_sphere(s, axis, lower ? e : e - 1).centre;
-      const Vec3 half = 0.5 * on;
+      const bool body_i = role == joint_lower_i || role == joint_upper_i;
+      const Vec3 half = 0.5 * (body_i ? r.force_i : Vec3(-r.force_i));
       f += half;
-      t += (lower ? end_lever : Vec3(-end_lever)).cross(half) + 0.5 * (r.point - centre).cross(on);
+      t += (lower ? end_lever : Vec3(-end_lever)).cross(half) +
+           0.5 * (body_i ? r.moment_i : r.moment_j);
     }
     s.force[e] += f;
     s.torque[e] += t;

@@ -30,12 +30,13 @@
 // momentum are exact.
 //
 // Terms are listed at each neighbor-list rebuild from the pair slots: (J_e, p) where both
-// (e, p) and (e+1, p) are listed, (J_e, J_f) where all four pairs are. Their springs are
+// (e, p) and (e+1, p) are listed, (J_e, J_f) where all four pairs are, and the bodies are
+// near enough to touch before the next rebuild (on_rebuild). Their springs are
 // carried across rebuilds by a key of stable ids, like the pairs' (pair_history.h): saved
 // before the rebuild, found again after it.
 // Forces are summed per element in a fixed order (a CSR built at rebuild): bit-identical on
-// any number of threads. A term's force and contact point are stored only while it touches
-// (about a third of the terms do), in a compact list in term order with a 4-byte index per
+// any number of threads. A term's force and its moments about the two bodies' centres are
+// stored only while it touches, in a compact list in term order with a 4-byte index per
 // term (contact/touching_results.h).
 #pragma once
 
@@ -110,10 +111,13 @@ class JointContacts {
   PairKey key(const ElementStore& s, const JointTerm& t) const;
   void gather(ElementStore& s, const std::vector<Vec3>& axis);
 
-  /// What a touching term carries out of a step.
+  /// What a touching term carries out of a step: the force and its moments about the
+  /// centres of the two bodies, each computed once for the up to four elements that share
+  /// them (the gather adds the joint-end levers).
   struct Result {
-    Vec3 force_i;  ///< weighted force on body i (the joint sphere), N
-    Vec3 point;    ///< contact point, m
+    Vec3 force_i;   ///< weighted force on body i (the joint sphere), N
+    Vec3 moment_i;  ///< (point - centre of i) x force_i, N m
+    Vec3 moment_j;  ///< (point - centre of j) x (-force_i), N m
   };
 
   std::vector<JointTerm> terms_;
@@ -165,11 +169,15 @@ inline std::array<Capsule, 2> term_bodies(const ElementStore& s, const std::vect
           t.both_joints ? joint_sphere(s, axis, t.j) : contact_capsule(s, axis[t.j], t.j)};
 }
 
-/// Whether the bodies of a term touch; fills g when they do.
+/// Whether the bodies of a term touch; fills g when they do. Body a is a sphere: the
+/// distance of its centre to b's axis decides before the full geometry is computed (most
+/// listed terms are apart).
 inline bool term_touching(const std::array<Capsule, 2>& bodies, ContactGeometry& g) {
   const Capsule &a = bodies[0], &b = bodies[1];
   const double reach = a.radius + b.half_length + b.radius;
-  return (a.centre - b.centre).squaredNorm() <= reach * reach && touching_geometry(a, b, g);
+  if ((a.centre - b.centre).squaredNorm() > reach * reach) return false;
+  if (b.half_length > 0.0 && !(distance_to_axis(b, a.centre) < a.radius + b.radius)) return false;
+  return touching_geometry(a, b, g);
 }
 
 template <class Model>
@@ -201,7 +209,8 @@ void JointContacts::compute(ElementStore& s, const std::vector<Vec3>& axis, cons
     state_[k] = r.state;
     touching_[k] = 1;
     out.force_i = t.weight() * r.force_on_i;
-    out.point = g.point;
+    out.moment_i = g.lever_i.cross(out.force_i);
+    out.moment_j = g.lever_j.cross(Vec3(-out.force_i));
     if (tracking_) {
       damped_[k] = r.damped;
       slipped_[k] = r.slipped;

@@ -7,9 +7,14 @@
 // joint-against-joint term, all touching.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
+#include <set>
+#include <tuple>
 
+#include "contact/geometry/segment_segment.h"
 #include "drivers/simulation.h"
 #include "io/config_parser.h"
+#include "tests/drivers/crossed_pile.h"
 #include "validation_support.h"
 
 using namespace fiberdem;
@@ -20,7 +25,89 @@ namespace {
 constexpr double kDiameter = 1e-3;
 constexpr double kElementAxis = 2.4 * kDiameter;
 
+using TermKey = std::tuple<std::uint32_t, std::uint32_t, bool>;
+
+// Every term the list allows (both pairs of a joint against an element listed, all four
+// for two joints), without on_rebuild's distance filter.
+std::vector<JointTerm> candidate_terms(const ElementStore& s, const NeighborList& list) {
+  std::vector<JointTerm> out;
+  for (const ElementPair& p : list.pairs()) {
+    const bool joint_i = joint_neighbor_slot(s, list, p.i, +1, p.j) != kNoSlot;
+    const bool joint_j = joint_neighbor_slot(s, list, p.j, +1, p.i) != kNoSlot;
+    if (joint_i) out.push_back({p.i, p.j, false});
+    if (joint_j) out.push_back({p.j, p.i, false});
+    if (joint_i && joint_j && pair_slot(list, p.i + 1, p.j + 1) != kNoSlot) {
+      out.push_back({p.i, p.j, true});
+      out.push_back({p.j, p.i, true});  // on_rebuild lists one of the two (by stable id)
+    }
+  }
+  return out;
+}
+
+struct TermCount {
+  long candidates = 0, listed = 0, touching = 0, missing = 0;
+};
+
+// Counts the candidate terms whose bodies touch by the full geometry (segment_segment) and
+// those of them that are not listed.
+void count_terms(const Simulation& sim, TermCount& count) {
+  const ElementStore& s = sim.elements();
+  const JointContacts& joints = sim.contacts().joints();
+  std::set<TermKey> listed;
+  for (const JointTerm& t : joints.terms()) {
+    listed.insert({t.joint_i, t.j, t.both_joints});
+    if (t.both_joints) listed.insert({t.j, t.joint_i, true});
+  }
+  const std::vector<JointTerm> candidates = candidate_terms(s, sim.neighbors());
+  count.candidates += static_cast<long>(candidates.size());
+  count.listed += static_cast<long>(joints.terms().size());
+  for (const JointTerm& t : candidates) {
+    const std::array<Capsule, 2> bodies = term_bodies(s, s.axis, t);
+    if (!segment_segment(bodies[0], bodies[1]).touching) continue;
+    ++count.touching;
+    if (!listed.count({t.joint_i, t.j, t.both_joints})) ++count.missing;
+  }
+}
+
 }  // namespace
+
+TEST_CASE("joint terms: every term that touches is listed, after a build and after a restore",
+          "[contact][joint]") {
+  // on_rebuild lists only the terms whose bodies are within 2 skins of touching (nearer
+  // ones cannot come to touch before the next rebuild). Checked at every step against the
+  // full geometry of every term the list allows: three crossed layers of six 6-element
+  // fibers, thrown and spun onto a floor with the default skin (the list is rebuilt a few
+  // times), and a copy restored from its state in the middle of a list's life (the
+  // elements have moved since the build).
+  SingleThread one_thread;
+  const std::string top = "experiment: scene\nname: near\nduration: 0.01\ngravity: [0, 0, -9.81]\n";
+  const std::string text = test::crossed_pile_yaml(top, 3, 6, 6, 0.03, [](int layer, int k) {
+    return test::PileFiber{static_cast<double>(k), 1e-4 * ((k + layer) % 3 - 1),
+                           fmt::format("velocity: [{}, 0.02, -0.1], angular_velocity: [{}, 3, 0]",
+                                       0.03 * (k % 2), 5.0 * (k % 3))};
+  });
+  Simulation sim(parse_experiment(text, "near.yaml"));
+  std::optional<Simulation> restored;
+  TermCount built, after_restore;
+  for (int step = 0; step < 2000; ++step) {
+    sim.step();
+    if (restored) restored->step();
+    if (step == 1000) restored.emplace(sim.config(), sim.state());
+    count_terms(sim, built);
+    if (restored) count_terms(*restored, after_restore);
+  }
+  INFO("candidates " << built.candidates << ", listed " << built.listed << ", touching "
+                     << built.touching << ", restored: touching " << after_restore.touching);
+  CHECK(sim.neighbors().builds() > 2);
+  CHECK(built.touching > 0);
+  CHECK(after_restore.touching > 0);
+  CHECK(built.missing == 0);
+  CHECK(after_restore.missing == 0);
+  // The filter drops terms (else this test would not test it).
+  CHECK(built.listed < built.candidates);
+  // The restored run is the same run: terms that are never listed never touch.
+  CHECK(restored->elements().position == sim.elements().position);
+}
 
 TEST_CASE("momentum: a collision of two fibers at their joints conserves momentum",
           "[validation][contact][conservation][momentum][joint]") {
