@@ -11,12 +11,8 @@ namespace fiberdem {
 
 namespace {
 
-// Flattened into the bond pass's loop, so that what the pass does not keep of a bond (its
-// energy, the copies into BondedPair) is not computed; bond_result() is the same code.
 template <bool kPower>
-[[gnu::always_inline, gnu::flatten]] inline BondResult evaluate_bond(const ElementStore& s,
-                                                                     const BondStore& b,
-                                                                     std::size_t i) {
+BondResult evaluate_bond(const ElementStore& s, const BondStore& b, std::size_t i) {
   const std::size_t j = i + 1;
   const BondedPair pair{s.position[i],         s.position[j],    s.orientation[i],
                         s.orientation[j],      s.axis[i],        s.axis[j],
